@@ -7,22 +7,27 @@ option(PLUME_ROS2_TYPE_NAMES "Generate ROS 2 compatible type names (fastddsgen -
 set(gen_root ${CMAKE_BINARY_DIR}/idl_gen)
 
 # Generates the C++ of one interface package (idl/<package>/msg/*.idl) into
-# build/idl_gen/<package>/msg; appends the sources to `out_var`.
+# build/idl_gen/<package>/msg; appends the sources to `out_var`. One
+# fastddsgen run per package: fastddsgen also writes the files of every IDL
+# a file includes, so one run per file would have parallel builds write the
+# same file at once.
 function(plume_generate_package package extra_flags out_var)
   file(GLOB idls CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${package}/msg/*.idl)
   set(dir ${gen_root}/${package}/msg)
   file(MAKE_DIRECTORY ${dir})
   set(sources)
+  set(outputs)
   foreach(idl ${idls})
     get_filename_component(name ${idl} NAME_WE)
-    add_custom_command(
-      OUTPUT ${dir}/${name}.h ${dir}/${name}.cxx ${dir}/${name}PubSubTypes.h ${dir}/${name}PubSubTypes.cxx
-      COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${dir} ${extra_flags} ${idl}
-      DEPENDS ${idl} ${idls}
-      COMMENT "fastddsgen ${package}/msg/${name}.idl"
-      VERBATIM)
+    list(APPEND outputs ${dir}/${name}.h ${dir}/${name}.cxx ${dir}/${name}PubSubTypes.h ${dir}/${name}PubSubTypes.cxx)
     list(APPEND sources ${dir}/${name}.cxx ${dir}/${name}PubSubTypes.cxx)
   endforeach()
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${dir} ${extra_flags} ${idls}
+    DEPENDS ${idls}
+    COMMENT "fastddsgen ${package}/msg/*.idl"
+    VERBATIM)
   set(${out_var} ${${out_var}} ${sources} PARENT_SCOPE)
 endfunction()
 
