@@ -1,5 +1,5 @@
-// run_single() on the pure cores: no bus, one thread, the lock-step protocol
-// of DESIGN.md done by direct calls.
+// run_single() on the pure cores: no bus, one thread. A plain driver of the
+// world's lock-step period (world/period.h) and the vehicle agents.
 
 #include "scenarios/single_run.h"
 
@@ -11,21 +11,14 @@
 
 #include "vehicles/vehicle_agent.h"
 #include "world/instrument.h"
+#include "world/period.h"
 #include "world/plume_model.h"
-#include "world/random.h"
+#include "world/run_seeds.h"
 
 namespace plume::scenarios {
 
 std::uint64_t run_seed_for(const Scenario& scenario, std::uint32_t run_index) {
-  return world::derive_seed(scenario.master_seed, static_cast<std::uint64_t>(run_index));
-}
-
-// "world/plume" cannot be a vehicle id (ids have no '/'), so the plume's stream
-// never coincides with an instrument's.
-std::uint64_t plume_seed_for(std::uint64_t run_seed) { return world::derive_seed(run_seed, "world/plume"); }
-
-std::uint64_t instrument_seed_for(std::uint64_t run_seed, const std::string& vehicle_id) {
-  return world::derive_seed(run_seed, vehicle_id);
+  return world::run_seed_for(scenario.master_seed, run_index);
 }
 
 double mission_time_s(double world_t_s, double t_start_s, double dt_s) {
@@ -41,24 +34,28 @@ struct Slot {
   Slot(const VehicleSpec& spec, const vehicles::MissionContext& mission, const world::InstrumentParams& instruments,
        std::uint64_t run_seed, const ScoringParams& scoring, int n_steps)
       : agent(spec.agent, mission),
-        instrument(instruments, instrument_seed_for(run_seed, spec.id)),
+        instrument(instruments, world::instrument_seed_for(run_seed, spec.id)),
         near(scoring.source_m, scoring.success_radius_m),
         poses(static_cast<std::size_t>(n_steps)),
+        track_m(static_cast<std::size_t>(n_steps)),
+        step_samples(static_cast<std::size_t>(n_steps)),
         samples(static_cast<std::size_t>(n_steps)) {}
 
   vehicles::VehicleAgent agent;
   world::Instrument instrument;
   ProximityTracker near;
-  std::vector<vehicles::Pose> poses;
-  std::vector<vehicles::Sample> samples;
-  bool active = false;
+  std::vector<vehicles::Pose> poses;            // the agent's plan for the period
+  std::vector<Eigen::Vector2d> track_m;         // ... as the world samples it
+  std::vector<world::StepSample> step_samples;  // what the world measured there
+  std::vector<vehicles::Sample> samples;        // ... as the agent absorbs it
+  std::vector<Eigen::Vector2d> neighbours_m;    // for the next period, from the last one
 };
 
 }  // namespace
 
 RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uint64_t run_seed,
                      const RunOptions& options) {
-  world::PlumeModel plume(scenario.world, plume_seed_for(run_seed));
+  world::PlumeModel plume(scenario.world, world::plume_seed_for(run_seed));
   const std::uint64_t spin_steps = spin_up_steps(scenario);
   for (std::uint64_t i = 0; i < spin_steps; ++i) plume.step();
 
@@ -67,11 +64,12 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
   const int n_steps = steps_per_period(scenario);
   const ScoringParams scoring = scoring_params(scenario);
   const world::Area& area = scenario.world.area;
+  const world::MissionWindow window{t_start_s, scenario.mission.t_max_s, n_steps * dt_s};
 
   RunResult result;
   result.run_index = run_index;
   result.run_seed = run_seed;
-  std::vector<std::unique_ptr<Slot>> slots;
+  std::vector<std::unique_ptr<Slot>> slots;  // scenario order, as result.vehicles
   for (const VehicleSpec& spec : scenario.vehicles) {
     vehicles::MissionContext mission;
     mission.home_m = spec.home_m;
@@ -86,63 +84,55 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
     result.vehicles.push_back(std::move(v));
   }
 
-  // Neighbours (VehicleAgent::set_neighbours): before period k, every other
-  // vehicle sampled in period k−1, in vehicle-id order (slots are in scenario
-  // order), at its last pose of k−1.
+  // The period's vehicles go to the world in vehicle-id order (neighbours
+  // are listed in it); members[i] is the slot of period[i].
   std::vector<std::size_t> by_id(slots.size());
   std::iota(by_id.begin(), by_id.end(), std::size_t{0});
   std::sort(by_id.begin(), by_id.end(),
             [&](std::size_t a, std::size_t b) { return scenario.vehicles[a].id < scenario.vehicles[b].id; });
-  std::vector<Eigen::Vector2d> last_p_m(slots.size()), neighbours_m;
-  std::vector<bool> sampled(slots.size(), false);
-  neighbours_m.reserve(slots.size());
+  std::vector<world::PeriodVehicle> period;
+  std::vector<std::size_t> members;
+  period.reserve(slots.size());
+  members.reserve(slots.size());
+  for (auto& s : slots) s->neighbours_m.reserve(slots.size());
 
-  // Every agent stops by itself at T_max; the bound only guards the loop.
-  const double t_stop_s = t_start_s + scenario.mission.t_max_s + n_steps * dt_s;
-  while (plume.time_s() < t_stop_s) {
-    for (std::size_t k = 0; k < slots.size(); ++k) {
-      sampled[k] = slots[k]->active;
-      if (sampled[k]) last_p_m[k] = slots[k]->poses.back().p_m;
+  while (!window.over(plume.time_s())) {
+    period.clear();
+    members.clear();
+    for (const std::size_t k : by_id) {
+      Slot& s = *slots[k];
+      if (s.agent.mission_complete()) continue;
+      s.agent.set_neighbours(s.neighbours_m.data(), static_cast<int>(s.neighbours_m.size()));
+      s.agent.plan_period(n_steps, dt_s, s.poses.data());
+      for (int j = 0; j < n_steps; ++j) s.track_m[static_cast<std::size_t>(j)] = s.poses[static_cast<std::size_t>(j)].p_m;
+      period.push_back({&s.instrument, s.track_m.data(), s.track_m.size(), s.step_samples.data()});
+      members.push_back(k);
     }
-    bool any = false;
-    for (std::size_t k = 0; k < slots.size(); ++k) {
-      Slot& slot = *slots[k];
-      slot.active = !slot.agent.mission_complete();
-      if (slot.active) {
-        neighbours_m.clear();
-        for (const std::size_t o : by_id) {
-          if (o != k && sampled[o]) neighbours_m.push_back(last_p_m[o]);
-        }
-        slot.agent.set_neighbours(neighbours_m.data(), static_cast<int>(neighbours_m.size()));
-        slot.agent.plan_period(n_steps, dt_s, slot.poses.data());
-      }
-      any = any || slot.active;
-    }
-    if (!any) break;
+    if (period.empty()) break;
 
-    for (int j = 0; j < n_steps; ++j) {
-      for (std::size_t k = 0; k < slots.size(); ++k) {
-        Slot& s = *slots[k];
-        if (!s.active) continue;
-        const vehicles::Pose& pose = s.poses[static_cast<std::size_t>(j)];
-        const world::InstrumentReading r = s.instrument.sample(plume, pose.p_m);
-        s.samples[static_cast<std::size_t>(j)] = {pose.t_s, r.detected, r.concentration, r.flow_measured_mps};
+    world::advance_period(plume, n_steps, period.data(), period.size());
+
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      const std::size_t k = members[i];
+      Slot& s = *slots[k];
+      VehicleRunResult& out = result.vehicles[k];
+      for (std::size_t j = 0; j < s.poses.size(); ++j) {
+        const vehicles::Pose& pose = s.poses[j];
+        const world::StepSample& m = s.step_samples[j];
+        s.samples[j] = {m.t_s, m.reading.detected, m.reading.concentration, m.reading.flow_measured_mps};
         const double t_s = mission_time_s(pose.t_s, t_start_s, dt_s);
         s.near.observe(t_s, pose.p_m);
         if (options.record_trace) {
-          result.vehicles[k].trace.push_back({t_s, pose.p_m, pose.heading_rad,
-                                              static_cast<std::uint8_t>(s.agent.mode()), r.detected,
-                                              r.concentration});
+          out.trace.push_back({t_s, pose.p_m, pose.heading_rad, static_cast<std::uint8_t>(s.agent.mode()),
+                               m.reading.detected, m.reading.concentration});
         }
       }
-      plume.step();
-    }
+      s.neighbours_m.clear();
+      world::for_each_neighbour(period.data(), period.size(), i, n_steps, [&](std::size_t o, std::size_t j) {
+        s.neighbours_m.push_back(period[o].track_m[j]);
+      });
 
-    for (std::size_t k = 0; k < slots.size(); ++k) {
-      Slot& s = *slots[k];
-      if (!s.active) continue;
       s.agent.absorb(s.samples.data(), n_steps);
-      VehicleRunResult& out = result.vehicles[k];
       for (const vehicles::Lcdp& l : s.agent.new_lcdps()) {
         out.lcdps.push_back({mission_time_s(l.t_s, t_start_s, dt_s), l.p_m, l.flow_direction_rad});
       }

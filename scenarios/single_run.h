@@ -4,9 +4,11 @@
 // completed its mission or T_max has passed (DESIGN.md "Lock-step time").
 //
 // This is the seam between the batch and the simulation: batch_runner.cpp
-// only calls run_single(). single_run.cpp implements it directly on the pure
-// world and vehicle cores; scenarios/bus_run/ implements the same signature
-// over the component buses, and a test checks both give equal RunResults.
+// only calls run_single(). single_run.cpp drives the world's lock-step period
+// (world/period.h) and the vehicle cores directly; scenarios/bus_run/
+// implements the same signature over the component buses, where the world
+// service drives the same period, and a test checks the buses give equal
+// RunResults.
 
 #include <cstdint>
 
@@ -22,10 +24,9 @@ struct RunOptions {
 RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uint64_t run_seed,
                      const RunOptions& options);
 
-// Seeds of a run, shared by every implementation so they draw the same numbers.
-std::uint64_t run_seed_for(const Scenario& scenario, std::uint32_t run_index);  // derive_seed(master, i)
-std::uint64_t plume_seed_for(std::uint64_t run_seed);                            // derive_seed(run, "plume")
-std::uint64_t instrument_seed_for(std::uint64_t run_seed, const std::string& vehicle_id);
+// Run i's seed: world::run_seed_for(scenario.master_seed, i) (world/run_seeds.h
+// derives the plume's and each instrument's from it).
+std::uint64_t run_seed_for(const Scenario& scenario, std::uint32_t run_index);
 
 // Mission time (seconds since the vehicles left home) of a world time, snapped
 // to whole world steps so every implementation prints the same numbers.

@@ -9,6 +9,8 @@ add_library(plume_world_core STATIC
   filaments.cpp
   plume_model.cpp
   instrument.cpp
+  period.cpp
+  run_seeds.cpp
 )
 target_link_libraries(plume_world_core PUBLIC Eigen3::Eigen plume_root_include PRIVATE plume_warnings)
 

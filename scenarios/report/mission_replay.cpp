@@ -6,6 +6,7 @@
 
 #include "scenarios/report/trace_reader.h"
 #include "scenarios/single_run.h"
+#include "world/run_seeds.h"
 
 namespace plume::scenarios::report {
 
@@ -76,7 +77,7 @@ PlumeSnapshot snapshot_of(const world::PlumeModel& plume, double mission_t_s, do
 
 std::vector<PlumeSnapshot> plume_snapshots(const Scenario& scenario, std::uint64_t run_seed,
                                            const std::vector<double>& mission_times_s) {
-  world::PlumeModel plume(scenario.world, plume_seed_for(run_seed));
+  world::PlumeModel plume(scenario.world, world::plume_seed_for(run_seed));
   const std::uint64_t spin = spin_up_steps(scenario);
   const double dt_s = scenario.world.dt_s;
   std::vector<PlumeSnapshot> out;

@@ -5,6 +5,7 @@ add_executable(world_tests
   filaments_test.cpp
   plume_model_test.cpp
   instrument_test.cpp
+  period_test.cpp
   world_config_test.cpp
   allocation_test.cpp
 )

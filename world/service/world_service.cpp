@@ -4,17 +4,22 @@
 #include <cmath>
 
 #include "components/topics.h"
-#include "world/random.h"
+#include "world/run_seeds.h"
 
 namespace plume::world {
 
 namespace msg = plume_msgs::msg;
 namespace topics = components::topics;
 
+namespace {
+constexpr std::size_t kMaxNeighbours = 32;  // SensorReading.idl: sequence<Pose2D, 32> neighbours
+}  // namespace
+
 WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
     : config_(std::move(config)),
-      model_(config_.plume, derive_seed(config_.run_seed, "world/plume")),
+      model_(config_.plume, plume_seed_for(config_.run_seed)),
       master_(config_.lockstep),
+      window_{config_.spin_up_s, config_.t_max_s, config_.steps_per_period * config_.plume.dt_s},
       info_out_(bus.advertise<msg::RunInfo>(topics::kRunInfo, components::TopicQos::latched())),
       reading_out_(bus.advertise<msg::SensorReading>(topics::kSensorReading)),
       status_out_(bus.advertise<msg::RunStatus>(topics::kRunStatus, components::TopicQos::latched())),
@@ -55,9 +60,14 @@ void WorldService::on_announce(const msg::VehicleAnnounce& a) {
   }
   if (!master_.add_participant(id)) return;
   auto& slot = vehicles_[id];
-  slot.instrument = std::make_unique<Instrument>(config_.instrument, derive_seed(config_.run_seed, id));
+  slot.instrument = std::make_unique<Instrument>(config_.instrument, instrument_seed_for(config_.run_seed, id));
+  const auto n = static_cast<std::size_t>(config_.steps_per_period);
+  slot.track_m.reserve(n);
+  slot.samples.resize(n);
   slot.reading.vehicle_id(id);
-  slot.reading.samples().reserve(static_cast<std::size_t>(config_.steps_per_period));
+  slot.reading.samples().reserve(n);
+  sampled_.reserve(vehicles_.size());
+  period_vehicles_.reserve(vehicles_.size());
 }
 
 void WorldService::on_state(const msg::VehicleState& s) {
@@ -70,7 +80,7 @@ void WorldService::on_state(const msg::VehicleState& s) {
   if (config_.realtime_speed > 0.0) {
     // Paced: take the newest answer whatever its period.
     if (slot.answered && s.period() < slot.state.period()) return;
-    slot.last_answer = Clock::now();
+    slot.last_answer = now_;
   } else if (!current) {
     return;
   }
@@ -79,12 +89,17 @@ void WorldService::on_state(const msg::VehicleState& s) {
   if (s.mission_complete() || s.poses().empty()) slot.complete = true;
 }
 
-void WorldService::start_mission(Clock::time_point now) {
+void WorldService::spin_up() {
   phase_ = RunPhase::kSpinUp;
   publish_status("spin-up");
   model_.advance(config_.spin_up_s);
+}
+
+// The step after the spin-up, so `now` (the mission's wall-clock start) is
+// taken after it.
+void WorldService::start_mission(Clock::time_point now) {
   phase_ = RunPhase::kRunning;
-  mission_started_ = Clock::now();
+  mission_started_ = now;
   next_snapshot_s_ = model_.time_s();
   for (auto& [id, slot] : vehicles_) slot.reading.t_s(model_.time_s());
   publish_status("running");
@@ -106,63 +121,66 @@ void WorldService::publish_round(Clock::time_point now) {
   for (const auto& id : master_.live()) publish_reading(id);
 }
 
-// One control period: the plume advances steps_per_period steps; at each step
-// every live vehicle's instrument samples the plume at the pose that vehicle
-// said it would be at, before the step (the sample belongs to time t_j).
+// One control period (world/period.h) on the vehicles' answers: each live
+// vehicle that sent poses takes part with them as its track.
 void WorldService::advance_period() {
   const int n = config_.steps_per_period;
-  // The vehicles sampled this period, in id order, looked up once.
   sampled_.clear();
+  period_vehicles_.clear();
   for (const auto& id : master_.live()) {
     auto& slot = vehicles_.at(id);
     slot.reading.samples().clear();
-    if (!slot.complete && !slot.state.poses().empty()) sampled_.push_back(&slot);
+    const auto& poses = slot.state.poses();
+    if (slot.complete || poses.empty()) continue;
+    // Lock-step: the answer is for this period. Paced: it may be older; then hold its last pose.
+    slot.track_first = slot.state.period() == period_ ? 0 : poses.size() - 1;
+    const std::size_t end = std::min(poses.size(), slot.track_first + static_cast<std::size_t>(n));
+    slot.track_m.clear();
+    for (std::size_t i = slot.track_first; i < end; ++i) slot.track_m.emplace_back(poses[i].x_m(), poses[i].y_m());
+    sampled_.push_back(&slot);
+    period_vehicles_.push_back({slot.instrument.get(), slot.track_m.data(), slot.track_m.size(), slot.samples.data()});
   }
-  for (int j = 0; j < n; ++j) {
-    const double t_s = model_.time_s();
-    for (VehicleSlot* slot : sampled_) {
-      const auto& poses = slot->state.poses();
-      // Lock-step: the answer is for this period. Paced: it may be older; then hold its last pose.
-      const bool fresh = slot->state.period() == period_;
-      const auto& pose = poses[fresh ? std::min<std::size_t>(static_cast<std::size_t>(j), poses.size() - 1)
-                                     : poses.size() - 1];
-      const InstrumentReading r = slot->instrument->sample(model_, Eigen::Vector2d(pose.x_m(), pose.y_m()));
-      msg::SensorSample sample;
-      sample.t_s(t_s);
-      sample.concentration(r.concentration);
-      sample.detected(r.detected);
-      sample.flow_u_mps(r.flow_measured_mps.x());
-      sample.flow_v_mps(r.flow_measured_mps.y());
-      slot->reading.samples().push_back(sample);
-    }
-    model_.step();
-    if (config_.snapshot_period_s > 0.0 && model_.time_s() >= next_snapshot_s_) {
+  world::advance_period(model_, n, period_vehicles_.data(), period_vehicles_.size(), [this](const PlumeModel& m) {
+    if (config_.snapshot_period_s > 0.0 && m.time_s() >= next_snapshot_s_) {
       publish_snapshot();
       next_snapshot_s_ += config_.snapshot_period_s;
     }
+  });
+  for (VehicleSlot* slot : sampled_) {
+    for (const StepSample& m : slot->samples) {
+      msg::SensorSample sample;
+      sample.t_s(m.t_s);
+      sample.concentration(m.reading.concentration);
+      sample.detected(m.reading.detected);
+      sample.flow_u_mps(m.reading.flow_measured_mps.x());
+      sample.flow_v_mps(m.reading.flow_measured_mps.y());
+      slot->reading.samples().push_back(sample);
+    }
   }
-  // Each vehicle learns where the others it shared this period with ended it
-  // (for separation keeping), in id order, so no vehicle's view depends on
-  // the order answers arrived in.
   for (auto& [id, slot] : vehicles_) {
     slot.reading.t_s(model_.time_s());
     auto& neighbours = slot.reading.neighbours();
     neighbours.clear();
-    for (const auto& other_id : master_.live()) {
-      const auto& other = vehicles_.at(other_id);
-      if (other_id == id || other.complete || other.state.poses().empty() || neighbours.size() >= 32) continue;
-      neighbours.push_back(other.state.poses().back());
-    }
+    const auto self = static_cast<std::size_t>(std::find(sampled_.begin(), sampled_.end(), &slot) - sampled_.begin());
+    world::for_each_neighbour(period_vehicles_.data(), period_vehicles_.size(), self, n,
+                              [&](std::size_t o, std::size_t j) {
+                                if (neighbours.size() >= kMaxNeighbours) return;  // the wire's bound
+                                neighbours.push_back(sampled_[o]->state.poses()[sampled_[o]->track_first + j]);
+                              });
   }
 }
 
 void WorldService::step(Clock::time_point now) {
+  now_ = now;
   switch (phase_) {
     case RunPhase::kWaiting:
       if (master_.live().size() >= config_.expected_vehicles && observers_.size() >= config_.expected_observers &&
           reading_out_.matched_readers() >= config_.expected_vehicles + config_.expected_observers) {
-        start_mission(now);
+        spin_up();
       }
+      return;
+    case RunPhase::kSpinUp:
+      start_mission(now);
       return;
     case RunPhase::kRunning:
       break;
@@ -218,8 +236,7 @@ bool WorldService::finish_if_over(Clock::time_point now) {
     finish("every vehicle completed its mission", now);
     return true;
   }
-  // Agents stop themselves at T_max; this bound only guards against one that does not.
-  if (mission_time_s() >= config_.t_max_s + config_.steps_per_period * config_.plume.dt_s - 1e-9) {
+  if (window_.over(model_.time_s())) {
     finish("T_max reached", now);
     return true;
   }

@@ -25,6 +25,7 @@
 #include "plume_msgs/msg/VehicleState.h"
 #include "rosgraph_msgs/msg/Clock.h"
 #include "world/instrument.h"
+#include "world/period.h"
 #include "world/plume_model.h"
 
 namespace plume::world {
@@ -35,8 +36,7 @@ struct WorldServiceConfig {
   std::string run_id;          // RunInfo.run_id, "<scenario>/<run index>"
   std::string scenario_name;
   std::uint32_t run_index = 0;
-  std::uint64_t run_seed = 0;  // plume seed = derive_seed(run_seed, "plume"); each
-                               // instrument's = derive_seed(run_seed, vehicle id)
+  std::uint64_t run_seed = 0;  // plume and instrument seeds derive from it (world/run_seeds.h)
   double spin_up_s = 60.0;
   double t_max_s = 1000.0;     // mission time limit after the spin-up
   int steps_per_period = 10;   // world steps per control period
@@ -80,11 +80,15 @@ class WorldService final : public components::Component {
     bool complete = false;
     bool answered = false;                  // has answered at least once
     Clock::time_point last_answer{};        // real-time mode: wall time of the latest answer
+    std::size_t track_first = 0;            // state.poses() index of the period's first track point
+    std::vector<Eigen::Vector2d> track_m;   // the period's planned positions, reused
+    std::vector<StepSample> samples;        // what the period measured there, reused
     plume_msgs::msg::SensorReading reading;  // reused every period
   };
 
   void on_announce(const plume_msgs::msg::VehicleAnnounce& a);
   void on_state(const plume_msgs::msg::VehicleState& s);
+  void spin_up();
   void start_mission(Clock::time_point now);
   void advance_period();
   void publish_reading(const std::string& id);
@@ -103,7 +107,11 @@ class WorldService final : public components::Component {
   components::LockstepMaster master_;
   std::map<std::string, VehicleSlot> vehicles_;  // ordered by id: sampling order never depends on arrival
   std::vector<std::string> observers_;
-  std::vector<VehicleSlot*> sampled_;  // advance_period's vehicles, reused
+  // The period's vehicles, in id order, reused: sampled_[i] takes part as period_vehicles_[i].
+  std::vector<VehicleSlot*> sampled_;
+  std::vector<PeriodVehicle> period_vehicles_;
+  MissionWindow window_;
+  Clock::time_point now_{};  // the latest step()'s time, for handlers
   RunPhase phase_ = RunPhase::kWaiting;
   std::uint32_t period_ = 0;
   double next_snapshot_s_ = 0.0;
