@@ -16,10 +16,12 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "components/message_types.h"
 #include "components/qos.h"
+#include "components/topic.h"
 
 namespace plume::components {
 
@@ -75,19 +77,24 @@ class Bus {
  public:
   virtual ~Bus() = default;
 
+  // Ports take their message type and QoS from the topic (components/topics.h),
+  // so both ends of a topic agree by construction.
   template <class T>
-  Publisher<T> advertise(const std::string& topic, const TopicQos& qos = {}) {
-    return Publisher<T>(make_writer(topic, type_ops<T>(), qos));
+  Publisher<T> advertise(const Topic<T>& topic) {
+    return Publisher<T>(make_writer(topic.name, type_ops<T>(), topic.qos));
   }
 
   // `handler(const T&)` is called for every sample; the reference is valid
-  // only during the call.
+  // only during the call. (A second form, with the sample's metadata, would
+  // be told apart here by what the handler accepts.)
   template <class T, class Handler>
-  Subscriber<T> subscribe(const std::string& topic, Handler&& handler, const TopicQos& qos = {}) {
+  Subscriber<T> subscribe(const Topic<T>& topic, Handler&& handler) {
+    static_assert(std::is_invocable_v<const std::decay_t<Handler>&, const T&>,
+                  "the handler must accept the topic's message type");
     detail::ErasedHandler erased = [h = std::forward<Handler>(handler)](const void* sample) {
       h(*static_cast<const T*>(sample));
     };
-    return Subscriber<T>(make_reader(topic, type_ops<T>(), qos, std::move(erased)));
+    return Subscriber<T>(make_reader(topic.name, type_ops<T>(), topic.qos, std::move(erased)));
   }
 
   // Runs the handlers of samples that have arrived, on the calling thread.

@@ -96,6 +96,7 @@ std::shared_ptr<InProcessBus::Topic> InProcessBus::topic_for(const std::string& 
     slot->ops = &ops;
     slot->name = name;
   } else if (slot->ops->type != ops.type) {
+    // Declared topics (topics.h) cannot get here; two ad-hoc Topic<T> of one name can.
     throw std::logic_error("topic '" + name + "' carries " + slot->ops->type_name +
                            ", not " + ops.type_name);
   }

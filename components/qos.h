@@ -10,10 +10,12 @@ enum class Durability {
   kTransientLocal,  // a late reader also gets the writer's last sample(s)
 };
 
+// Every topic is reliable; the profiles differ in durability.
 struct TopicQos {
   Durability durability = Durability::kVolatile;
 
-  static TopicQos latched() { return TopicQos{Durability::kTransientLocal}; }
+  static constexpr TopicQos reliable() { return TopicQos{Durability::kVolatile}; }        // profile plume_reliable
+  static constexpr TopicQos latched() { return TopicQos{Durability::kTransientLocal}; }  // profile plume_latched
 };
 
 }  // namespace plume::components

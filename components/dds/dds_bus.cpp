@@ -40,6 +40,7 @@ fdds::Topic& topic_on(fdds::DomainParticipant& participant, const std::string& w
     }
   }
   if (auto* existing = participant.lookup_topicdescription(wire_name)) {
+    // Declared topics (topics.h) cannot get here; two ad-hoc Topic<T> of one name can.
     if (existing->get_type_name() != type.get_type_name()) {
       throw std::logic_error("topic '" + wire_name + "' carries " + existing->get_type_name() +
                              ", not " + type.get_type_name());

@@ -10,41 +10,35 @@ namespace topics = components::topics;
 
 RunRecorder::RunRecorder(components::Bus& bus, RunRecorderConfig config)
     : config_(std::move(config)),
-      announce_out_(bus.advertise<msg::VehicleAnnounce>(topics::kVehicleAnnounce, components::TopicQos::latched())),
-      state_in_(bus.subscribe<msg::VehicleState>(topics::kVehicleState,
-                                                 [this](const msg::VehicleState& s) { on_state(s); })),
-      reading_in_(bus.subscribe<msg::SensorReading>(topics::kSensorReading,
-                                                    [this](const msg::SensorReading& r) { on_reading(r); })),
-      lcdp_in_(bus.subscribe<msg::LcdpEvent>(topics::kLcdpEvent,
-                                             [this](const msg::LcdpEvent& e) {
-                                               if (Track* t = track(e.vehicle_id().to_string())) {
-                                                 t->out.lcdps.push_back({mission_t(e.t_s()),
-                                                                         Eigen::Vector2d(e.x_m(), e.y_m()),
-                                                                         e.flow_direction_rad()});
-                                               }
-                                             })),
-      declaration_in_(bus.subscribe<msg::SourceDeclaration>(
-          topics::kSourceDeclaration,
-          [this](const msg::SourceDeclaration& d) {
-            if (Track* t = track(d.vehicle_id().to_string())) {
-              t->out.declarations.push_back({d.declarator().to_string(), mission_t(d.t_s()),
-                                             Eigen::Vector2d(d.x_m(), d.y_m()), d.lcdps_used()});
-            }
-          })),
-      status_in_(bus.subscribe<msg::RunStatus>(
-          topics::kRunStatus,
-          [this](const msg::RunStatus& s) {
-            if (s.run_id() != config_.run_id.c_str()) return;
-            for (const auto& id : s.lost_vehicle_ids())
-              if (Track* t = track(id.to_string())) t->out.lost = true;
-            if (s.phase() >= 3) {
-              run_over_ = true;
-              final_period_ = s.period();
-              end_t_s_ = mission_t(s.t_s());
-              maybe_finish();
-            }
-          },
-          components::TopicQos::latched())) {
+      announce_out_(bus.advertise(topics::kVehicleAnnounce)),
+      state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s) { on_state(s); })),
+      reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
+      lcdp_in_(bus.subscribe(topics::kLcdpEvent,
+                             [this](const msg::LcdpEvent& e) {
+                               if (Track* t = track(e.vehicle_id().to_string())) {
+                                 t->out.lcdps.push_back(
+                                     {mission_t(e.t_s()), Eigen::Vector2d(e.x_m(), e.y_m()), e.flow_direction_rad()});
+                               }
+                             })),
+      declaration_in_(bus.subscribe(topics::kSourceDeclaration,
+                                    [this](const msg::SourceDeclaration& d) {
+                                      if (Track* t = track(d.vehicle_id().to_string())) {
+                                        t->out.declarations.push_back({d.declarator().to_string(), mission_t(d.t_s()),
+                                                                       Eigen::Vector2d(d.x_m(), d.y_m()),
+                                                                       d.lcdps_used()});
+                                      }
+                                    })),
+      status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s) {
+        if (s.run_id() != config_.run_id.c_str()) return;
+        for (const auto& id : s.lost_vehicle_ids())
+          if (Track* t = track(id.to_string())) t->out.lost = true;
+        if (s.phase() >= 3) {
+          run_over_ = true;
+          final_period_ = s.period();
+          end_t_s_ = mission_t(s.t_s());
+          maybe_finish();
+        }
+      })) {
   for (const auto& [id, declarators] : config_.vehicles) {
     auto [it, inserted] = tracks_.try_emplace(id, Track{VehicleRunResult{}, ProximityTracker(config_.scoring.source_m,
                                                                                               config_.scoring.success_radius_m),

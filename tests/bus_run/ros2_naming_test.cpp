@@ -25,11 +25,11 @@ TEST(Ros2Naming, WorldPublishesSimulatedTimeOnRtClock) {
   o.domain_id = components::testing::test_domain_id(71);
   o.ros2_naming = true;
   components::DdsBus bus(o), listener_bus(o);
-  EXPECT_EQ(bus.wire_topic_name(components::topics::kClock), "rt/clock");
+  EXPECT_EQ(bus.wire_topic_name(components::topics::kClock.name), "rt/clock");
   EXPECT_STREQ(components::type_ops<rosgraph_msgs::msg::Clock>().type_name, "rosgraph_msgs::msg::dds_::Clock_");
 
   std::vector<double> clock_s;
-  auto clock_in = listener_bus.subscribe<rosgraph_msgs::msg::Clock>(
+  auto clock_in = listener_bus.subscribe(
       components::topics::kClock,
       [&](const rosgraph_msgs::msg::Clock& c) { clock_s.push_back(c.clock().sec() + 1e-9 * c.clock().nanosec()); });
 

@@ -31,10 +31,11 @@ TEST(DdsBus, DeliversEverySampleInPublicationOrder) {
   options.domain_id = testing::test_domain_id(1);
   DdsBus writer_bus(options), reader_bus(options);
   std::vector<std::uint32_t> got;
-  auto r = reader_bus.subscribe<msg::LcdpEvent>("plume/test_order", [&](const msg::LcdpEvent& e) {
+  const Topic<msg::LcdpEvent> order{"plume/test_order"};
+  auto r = reader_bus.subscribe(order, [&](const msg::LcdpEvent& e) {
     got.push_back(e.index());
   });
-  auto w = writer_bus.advertise<msg::LcdpEvent>("plume/test_order");
+  auto w = writer_bus.advertise(order);
   // Volatile durability: wait for the match by sending a probe until it lands.
   msg::LcdpEvent probe;
   probe.index(1000000);
@@ -70,7 +71,8 @@ TEST(DdsBus, LateJoiningReaderGetsTransientLocalSample) {
   DdsBusOptions options;
   options.domain_id = testing::test_domain_id(2);
   DdsBus writer_bus(options);
-  auto w = writer_bus.advertise<msg::RunInfo>("plume/test_latched", TopicQos::latched());
+  const Topic<msg::RunInfo> latched{"plume/test_latched", TopicQos::latched()};
+  auto w = writer_bus.advertise(latched);
   msg::RunInfo info;
   info.run_id("paper_table1/42");
   info.run_seed(0xfeedbeefULL);
@@ -79,9 +81,7 @@ TEST(DdsBus, LateJoiningReaderGetsTransientLocalSample) {
 
   DdsBus reader_bus(options);
   std::vector<msg::RunInfo> got;
-  auto r = reader_bus.subscribe<msg::RunInfo>("plume/test_latched",
-                                              [&](const msg::RunInfo& i) { got.push_back(i); },
-                                              TopicQos::latched());
+  auto r = reader_bus.subscribe(latched, [&](const msg::RunInfo& i) { got.push_back(i); });
   ASSERT_TRUE(spin_both(writer_bus, reader_bus, [&] { return !got.empty(); }));
   EXPECT_EQ(got[0].run_id().to_string(), "paper_table1/42");
   EXPECT_EQ(got[0].run_seed(), 0xfeedbeefULL);

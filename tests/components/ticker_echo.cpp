@@ -9,22 +9,19 @@ namespace msg = plume_msgs::msg;
 Ticker::Ticker(Bus& bus, TickerOptions options)
     : options_(options),
       master_(options.lockstep),
-      step_out_(bus.advertise<msg::SensorReading>(topics::kSensorReading)),
-      status_out_(bus.advertise<msg::RunStatus>(topics::kRunStatus, TopicQos::latched())),
-      answer_in_(bus.subscribe<msg::VehicleState>(topics::kVehicleState,
-                                                  [this](const msg::VehicleState& s) {
-                                                    const std::string id = s.vehicle_id().to_string();
-                                                    if (!master_.on_answer(id, s.period())) return;
-                                                    double value = 0.0;
-                                                    for (const auto& p : s.poses()) value += p.x_m() + p.y_m();
-                                                    answers_.push_back({id, s.period(), value});
-                                                  })),
-      announce_in_(bus.subscribe<msg::VehicleAnnounce>(
-          topics::kVehicleAnnounce,
-          [this](const msg::VehicleAnnounce& a) {
-            if (master_.add_participant(a.vehicle_id().to_string())) kinds_.push_back(a.kind().to_string());
-          },
-          TopicQos::latched())) {
+      step_out_(bus.advertise(topics::kSensorReading)),
+      status_out_(bus.advertise(topics::kRunStatus)),
+      answer_in_(bus.subscribe(topics::kVehicleState,
+                               [this](const msg::VehicleState& s) {
+                                 const std::string id = s.vehicle_id().to_string();
+                                 if (!master_.on_answer(id, s.period())) return;
+                                 double value = 0.0;
+                                 for (const auto& p : s.poses()) value += p.x_m() + p.y_m();
+                                 answers_.push_back({id, s.period(), value});
+                               })),
+      announce_in_(bus.subscribe(topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a) {
+        if (master_.add_participant(a.vehicle_id().to_string())) kinds_.push_back(a.kind().to_string());
+      })) {
   reading_.samples().resize(options_.samples_per_round);
 }
 
@@ -75,13 +72,11 @@ void Ticker::step(Clock::time_point now) {
 
 Echo::Echo(Bus& bus, std::string id, std::string kind)
     : id_(std::move(id)),
-      announce_out_(bus.advertise<msg::VehicleAnnounce>(topics::kVehicleAnnounce, TopicQos::latched())),
-      answer_out_(bus.advertise<msg::VehicleState>(topics::kVehicleState)),
-      step_in_(bus.subscribe<msg::SensorReading>(
-          topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
-      status_in_(bus.subscribe<msg::RunStatus>(
-          topics::kRunStatus, [this](const msg::RunStatus& s) { master_finished_ = s.phase() >= 3; },
-          TopicQos::latched())) {
+      announce_out_(bus.advertise(topics::kVehicleAnnounce)),
+      answer_out_(bus.advertise(topics::kVehicleState)),
+      step_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
+      status_in_(bus.subscribe(topics::kRunStatus,
+                               [this](const msg::RunStatus& s) { master_finished_ = s.phase() >= 3; })) {
   msg::VehicleAnnounce a;
   a.vehicle_id(id_);
   a.kind(kind);

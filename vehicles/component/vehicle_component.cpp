@@ -11,24 +11,19 @@ namespace topics = components::topics;
 
 VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig config)
     : config_(std::move(config)),
-      announce_out_(bus.advertise<msg::VehicleAnnounce>(topics::kVehicleAnnounce, components::TopicQos::latched())),
-      state_out_(bus.advertise<msg::VehicleState>(topics::kVehicleState)),
-      lcdp_out_(bus.advertise<msg::LcdpEvent>(topics::kLcdpEvent)),
-      declaration_out_(bus.advertise<msg::SourceDeclaration>(topics::kSourceDeclaration)),
-      info_in_(bus.subscribe<msg::RunInfo>(
-          topics::kRunInfo, [this](const msg::RunInfo& i) { on_info(i); }, components::TopicQos::latched())),
-      reading_in_(bus.subscribe<msg::SensorReading>(topics::kSensorReading,
-                                                    [this](const msg::SensorReading& r) { on_reading(r); })),
-      status_in_(bus.subscribe<msg::RunStatus>(
-          topics::kRunStatus,
-          [this](const msg::RunStatus& s) {
-            if (!config_.run_id.empty() && s.run_id() != config_.run_id.c_str()) return;
-            if (s.phase() >= 3) {
-              run_over_ = true;
-              end_reason_ = s.reason().to_string();
-            }
-          },
-          components::TopicQos::latched())) {
+      announce_out_(bus.advertise(topics::kVehicleAnnounce)),
+      state_out_(bus.advertise(topics::kVehicleState)),
+      lcdp_out_(bus.advertise(topics::kLcdpEvent)),
+      declaration_out_(bus.advertise(topics::kSourceDeclaration)),
+      info_in_(bus.subscribe(topics::kRunInfo, [this](const msg::RunInfo& i) { on_info(i); })),
+      reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
+      status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s) {
+        if (!config_.run_id.empty() && s.run_id() != config_.run_id.c_str()) return;
+        if (s.phase() >= 3) {
+          run_over_ = true;
+          end_reason_ = s.reason().to_string();
+        }
+      })) {
   if (config_.id.empty() || config_.id.size() > 31) {
     throw std::invalid_argument("vehicle id '" + config_.id + "' must have 1 to 31 characters");
   }

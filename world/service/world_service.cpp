@@ -20,17 +20,14 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
       model_(config_.plume, plume_seed_for(config_.run_seed)),
       master_(config_.lockstep),
       window_{config_.spin_up_s, config_.t_max_s, config_.steps_per_period * config_.plume.dt_s},
-      info_out_(bus.advertise<msg::RunInfo>(topics::kRunInfo, components::TopicQos::latched())),
-      reading_out_(bus.advertise<msg::SensorReading>(topics::kSensorReading)),
-      status_out_(bus.advertise<msg::RunStatus>(topics::kRunStatus, components::TopicQos::latched())),
-      snapshot_out_(bus.advertise<msg::PlumeSnapshot>(topics::kPlumeSnapshot)),
-      clock_out_(config_.publish_clock ? bus.advertise<rosgraph_msgs::msg::Clock>(topics::kClock)
+      info_out_(bus.advertise(topics::kRunInfo)),
+      reading_out_(bus.advertise(topics::kSensorReading)),
+      status_out_(bus.advertise(topics::kRunStatus)),
+      snapshot_out_(bus.advertise(topics::kPlumeSnapshot)),
+      clock_out_(config_.publish_clock ? bus.advertise(topics::kClock)
                                        : components::Publisher<rosgraph_msgs::msg::Clock>{}),
-      announce_in_(bus.subscribe<msg::VehicleAnnounce>(
-          topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a) { on_announce(a); },
-          components::TopicQos::latched())),
-      state_in_(bus.subscribe<msg::VehicleState>(topics::kVehicleState,
-                                                 [this](const msg::VehicleState& s) { on_state(s); })) {
+      announce_in_(bus.subscribe(topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a) { on_announce(a); })),
+      state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s) { on_state(s); })) {
   msg::RunInfo info;
   info.run_id(config_.run_id);
   info.scenario_name(config_.scenario_name);
