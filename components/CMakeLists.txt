@@ -1,6 +1,11 @@
 # The component framework: ports, the in-process and Fast DDS buses, the
 # lock-step helpers, QoS profiles, and the `plume` command host.
 
+# The JSON form of a 2-vector shared by every folder's JSON edge; Eigen and
+# nlohmann-json only, no DDS.
+add_library(plume_vector2_json INTERFACE)
+target_link_libraries(plume_vector2_json INTERFACE plume_root_include Eigen3::Eigen nlohmann_json::nlohmann_json)
+
 # The XML profiles are embedded so every binary finds them wherever it runs.
 set(profiles_xml ${CMAKE_CURRENT_SOURCE_DIR}/dds/profiles/plume_profiles.xml)
 set(profiles_header ${CMAKE_BINARY_DIR}/generated/components/dds/embedded_profiles.h)

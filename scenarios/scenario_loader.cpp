@@ -127,7 +127,7 @@ Scenario scenario_from_json(json doc, const std::string& source) {
       json v = vehicles[i];
       VehicleSpec spec;
       spec.id = v.at("id").get<std::string>();
-      spec.home_m = vehicles::vector2_from_json(v.at("home_m"));
+      v.at("home_m").get_to(spec.home_m);
       v.erase("id");
       v.erase("home_m");
       v.get_to(spec.agent);
@@ -220,7 +220,7 @@ json scenario_to_json(const Scenario& s) {
   for (const VehicleSpec& v : s.vehicles) {
     json jv = v.agent;
     jv["id"] = v.id;
-    jv["home_m"] = vehicles::vector2_to_json(v.home_m);
+    jv["home_m"] = v.home_m;
     vehicles.push_back(std::move(jv));
   }
   j["vehicles"] = std::move(vehicles);

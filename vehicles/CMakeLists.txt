@@ -19,7 +19,7 @@ target_link_libraries(plume_vehicles_core
 # JSON edge (nlohmann), kept out of the pure core.
 add_library(plume_vehicles_config STATIC vehicle_config.cpp)
 target_link_libraries(plume_vehicles_config
-  PUBLIC plume_vehicles_core nlohmann_json::nlohmann_json
+  PUBLIC plume_vehicles_core plume_vector2_json
   PRIVATE plume_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/component/CMakeLists.txt)

@@ -1,41 +1,41 @@
 #pragma once
 // JSON edge of the vehicles folder: to_json/from_json for AgentParams, every
-// sub-struct and MissionContext. Keys are the member names; Eigen 2-vectors
-// are [x, y]. from_json requires every key (the scenario loader fills defaults
-// from the JSON Schema first) and throws nlohmann::json exceptions
-// (out_of_range for a missing key, type_error for a wrong type).
+// sub-struct and MissionContext. Keys are the member names, listed once per
+// struct below; Eigen 2-vectors are [x, y] (components/json/vector2_json.h).
+// from_json requires every key (the scenario loader fills defaults from the
+// JSON Schema first, so a missing key here means the schema and the struct
+// disagree) and throws nlohmann::json exceptions (out_of_range for a missing
+// key, type_error for a wrong type).
 #include <nlohmann/json.hpp>
 
+#include "components/json/vector2_json.h"
 #include "vehicles/agent_params.h"
 
 namespace plume::vehicles {
 
-void to_json(nlohmann::json& j, const RemusParams& p);
-void from_json(const nlohmann::json& j, RemusParams& p);
-void to_json(nlohmann::json& j, const AutopilotParams& p);
-void from_json(const nlohmann::json& j, AutopilotParams& p);
-void to_json(nlohmann::json& j, const FindPlumeParams& p);
-void from_json(const nlohmann::json& j, FindPlumeParams& p);
-void to_json(nlohmann::json& j, const MaintainPlumeParams& p);
-void from_json(const nlohmann::json& j, MaintainPlumeParams& p);
-void to_json(nlohmann::json& j, const ReacquirePlumeParams& p);
-void from_json(const nlohmann::json& j, ReacquirePlumeParams& p);
-void to_json(nlohmann::json& j, const ReturnHomeParams& p);
-void from_json(const nlohmann::json& j, ReturnHomeParams& p);
-void to_json(nlohmann::json& j, const AvoidanceParams& p);
-void from_json(const nlohmann::json& j, AvoidanceParams& p);
-void to_json(nlohmann::json& j, const SizTParams& p);
-void from_json(const nlohmann::json& j, SizTParams& p);
-void to_json(nlohmann::json& j, const SizFParams& p);
-void from_json(const nlohmann::json& j, SizFParams& p);
-void to_json(nlohmann::json& j, const AgentParams& p);
-void from_json(const nlohmann::json& j, AgentParams& p);
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RemusParams, mass_kg, izz_kgm2, x_udot_kg, x_uu_kgpm, y_vdot_kg, y_rdot_kgm,
+                                   n_vdot_kgm, n_rdot_kgm2, y_vv_kgpm, y_rr_kgm, n_vv_kg, n_rr_kgm2, y_uv_kgpm,
+                                   y_ur_kg, n_uv_kg, n_ur_kgm, y_uudr_kgpm, n_uudr_kg, x_vr_kg, x_rr_kgm,
+                                   rudder_max_rad, thrust_max_n, speed_min_mps, speed_max_mps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AutopilotParams, speed_gain_per_s, heading_gain, yaw_rate_gain_s,
+                                   gain_reference_speed_mps, speed_command_max_mps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FindPlumeParams, speed_mps, leg_angle_from_upflow_rad, boundary_margin_m,
+                                   lookahead_m)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MaintainPlumeParams, speed_mps, track_in_offset_rad, track_out_offset_rad,
+                                   track_in_hold_s, track_out_duration_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReacquirePlumeParams, speed_mps, leaf_length_m, leaf_half_width_rad,
+                                   leaf_axis_from_upflow_rad, capture_radius_m, repetitions)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReturnHomeParams, speed_mps, arrival_radius_m)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AvoidanceParams, enabled, min_separation_m, pass_distance_m, engage_distance_m,
+                                   speed_mps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SizTParams, enabled, lcdp_count, epsilon_m)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SizFParams, enabled, epsilon_m, n_min)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AgentParams, dynamics, autopilot, find_plume, maintain_plume, reacquire_plume,
+                                   return_home, avoidance, siz_t, siz_f, advect_by_current,
+                                   flow_filter_time_constant_s)
+
 // {"home_m": [x, y], "t_start_s": ..., "t_max_s": ..., "area_m": {"min_m": [x, y], "max_m": [x, y]}}
 void to_json(nlohmann::json& j, const MissionContext& m);
 void from_json(const nlohmann::json& j, MissionContext& m);
-
-nlohmann::json vector2_to_json(const Eigen::Vector2d& v);
-// Requires an array of exactly two numbers.
-Eigen::Vector2d vector2_from_json(const nlohmann::json& j);
 
 }  // namespace plume::vehicles

@@ -12,8 +12,9 @@ add_library(plume_world_core STATIC
 )
 target_link_libraries(plume_world_core PUBLIC Eigen3::Eigen plume_root_include PRIVATE plume_warnings)
 
-add_library(plume_world_config STATIC world_config.cpp)
-target_link_libraries(plume_world_config PUBLIC plume_world_core nlohmann_json::nlohmann_json PRIVATE plume_warnings)
+# Header-only: world_config.h lists each struct's keys once.
+add_library(plume_world_config INTERFACE)
+target_link_libraries(plume_world_config INTERFACE plume_world_core plume_vector2_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
   add_subdirectory(service)

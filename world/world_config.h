@@ -2,25 +2,26 @@
 
 #include <nlohmann/json.hpp>
 
+#include "components/json/vector2_json.h"
 #include "world/area.h"
 #include "world/plume_params.h"
 
 // The one place world JSON is read and written. Keys are the struct member
-// names; Eigen 2-vectors are [x, y] arrays. from_json requires every key (the
-// scenario loader fills defaults from the JSON Schema first) and throws
-// nlohmann::json exceptions on missing keys or wrong types; bounds are checked
-// by validate() in plume_params.h.
+// names, listed once per struct below; Eigen 2-vectors are [x, y] arrays
+// (components/json/vector2_json.h). from_json requires every key (the
+// scenario loader fills defaults from the JSON Schema first, so a missing key
+// here means the schema and the struct disagree) and throws nlohmann::json
+// exceptions on missing keys or wrong types; bounds are checked by validate()
+// in plume_params.h.
 namespace plume::world {
 
-void to_json(nlohmann::json& j, const Area& a);
-void from_json(const nlohmann::json& j, Area& a);
-void to_json(nlohmann::json& j, const FlowParams& p);
-void from_json(const nlohmann::json& j, FlowParams& p);
-void to_json(nlohmann::json& j, const FilamentParams& p);
-void from_json(const nlohmann::json& j, FilamentParams& p);
-void to_json(nlohmann::json& j, const PlumeParams& p);
-void from_json(const nlohmann::json& j, PlumeParams& p);
-void to_json(nlohmann::json& j, const InstrumentParams& p);
-void from_json(const nlohmann::json& j, InstrumentParams& p);
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Area, x_min_m, x_max_m, y_min_m, y_max_m)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FlowParams, mean_mps, k_x_m2ps, k_y_m2ps, nodes_x, nodes_y,
+                                   noise_gain_m_per_sqrt_s, noise_damping, noise_bandwidth_radps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FilamentParams, release_rate_hz, r0_sq_m2, gamma_m2ps,
+                                   centre_rel_dispersion_m_per_sqrt_s, q_molecules, max_filaments,
+                                   concentration_tolerance_per_cm3)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PlumeParams, area, source_m, dt_s, flow, filaments)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(InstrumentParams, threshold_per_cm3, flow_noise_std_mps)
 
 }  // namespace plume::world

@@ -4,9 +4,6 @@ namespace plume::scenarios {
 
 namespace {
 
-nlohmann::json xy(const Eigen::Vector2d& p) { return nlohmann::json::array({p.x(), p.y()}); }
-Eigen::Vector2d xy(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
-
 // A trace is long: one compact row per world step, [t, x, y, heading, mode, detected, concentration].
 nlohmann::json trace_rows(const std::vector<TracePoint>& trace) {
   nlohmann::json rows = nlohmann::json::array();
@@ -37,12 +34,8 @@ void to_json(nlohmann::json& j, const RunResult& r) {
     nlohmann::json jv;
     jv["id"] = v.id;
     jv["declarators"] = v.declarators;
-    auto& decl = jv["declarations"] = nlohmann::json::array();
-    for (const auto& d : v.declarations)
-      decl.push_back({{"declarator", d.declarator}, {"t_s", d.t_s}, {"p_m", xy(d.p_m)}, {"lcdps_used", d.lcdps_used}});
-    auto& lcdps = jv["lcdps"] = nlohmann::json::array();
-    for (const auto& l : v.lcdps)
-      lcdps.push_back({{"t_s", l.t_s}, {"p_m", xy(l.p_m)}, {"flow_direction_rad", l.flow_direction_rad}});
+    jv["declarations"] = v.declarations;
+    jv["lcdps"] = v.lcdps;
     jv["first_near_source_t_s"] =
         v.first_near_source_t_s ? nlohmann::json(*v.first_near_source_t_s) : nlohmann::json(nullptr);
     jv["mission_complete"] = v.mission_complete;
@@ -62,13 +55,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     VehicleRunResult v;
     v.id = jv.at("id").get<std::string>();
     v.declarators = jv.at("declarators").get<std::vector<std::string>>();
-    for (const auto& d : jv.at("declarations")) {
-      v.declarations.push_back({d.at("declarator").get<std::string>(), d.at("t_s").get<double>(), xy(d.at("p_m")),
-                                d.at("lcdps_used").get<std::uint32_t>()});
-    }
-    for (const auto& l : jv.at("lcdps")) {
-      v.lcdps.push_back({l.at("t_s").get<double>(), xy(l.at("p_m")), l.at("flow_direction_rad").get<double>()});
-    }
+    jv.at("declarations").get_to(v.declarations);
+    jv.at("lcdps").get_to(v.lcdps);
     const auto& near = jv.at("first_near_source_t_s");
     if (!near.is_null()) v.first_near_source_t_s = near.get<double>();
     v.mission_complete = jv.at("mission_complete").get<bool>();

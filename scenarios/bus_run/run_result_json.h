@@ -5,9 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "components/json/vector2_json.h"
 #include "scenarios/run_result.h"
 
 namespace plume::scenarios {
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DeclarationRecord, declarator, t_s, p_m, lcdps_used)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LcdpRecord, t_s, p_m, flow_direction_rad)
 
 void to_json(nlohmann::json& j, const RunResult& r);
 void from_json(const nlohmann::json& j, RunResult& r);

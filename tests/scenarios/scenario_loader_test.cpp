@@ -76,7 +76,7 @@ TEST(ScenarioSchema, EveryConfigKeyIsDescribedWithTheCppDefault) {
   expect_schema_matches(json(world::PlumeParams{}), "/world");
   expect_schema_matches(json(world::InstrumentParams{}), "/instruments");
   json agent = json(vehicles::AgentParams{});
-  agent["home_m"] = vehicles::vector2_to_json(VehicleSpec{}.home_m);
+  agent["home_m"] = VehicleSpec{}.home_m;
   for (const auto& [k, v] : agent.items()) expect_schema_matches(v, "/vehicles/0/" + k);
 }
 
