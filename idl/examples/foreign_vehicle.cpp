@@ -10,7 +10,8 @@
 //
 //   foreign_vehicle DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y
 //
-// Exits 0 when the world reports the end of the run (RunStatus phase >= 3).
+// Exits 0 when the world reports the end of the run (RunStatus phase
+// PHASE_FINISHED or PHASE_ABORTED).
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -43,6 +44,8 @@
 
 using namespace eprosima::fastdds::dds;
 namespace msg = plume_msgs::msg;
+namespace phases = msg::RunStatus_Constants;
+namespace modes = msg::VehicleState_Constants;
 
 namespace {
 
@@ -169,7 +172,8 @@ int main(int argc, char** argv) {
 
     msg::RunStatus status;
     while (status_r->take_next_sample(&status, &si) == ReturnCode_t::RETCODE_OK) {
-      if (si.valid_data && status.run_id() == run_id.c_str() && status.phase() >= 3) {
+      const bool ended = status.phase() == phases::PHASE_FINISHED || status.phase() == phases::PHASE_ABORTED;
+      if (si.valid_data && status.run_id() == run_id.c_str() && ended) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the last answer get out
         DomainParticipantFactory::get_instance()->delete_participant(participant);  // fails unless emptied; fine at exit
         return 0;
@@ -230,7 +234,7 @@ int main(int argc, char** argv) {
       answer.period(reading.period());
       answer.t_s(reading.t_s());
       answer.speed_mps(kSpeedMps);
-      answer.mode(s.declared ? 3 : 1);
+      answer.mode(s.declared ? modes::MODE_RETURN_HOME : modes::MODE_MAINTAIN_PLUME);
       const bool home = s.declared && std::hypot(s.home_x_m - s.x_m, s.home_y_m - s.y_m) < 3.0;
       answer.mission_complete(home);
       answer.poses().clear();

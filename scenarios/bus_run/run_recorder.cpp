@@ -1,5 +1,6 @@
 #include "scenarios/bus_run/run_recorder.h"
 
+#include "components/run_phase.h"
 #include "components/topics.h"
 #include "scenarios/single_run.h"
 
@@ -32,7 +33,7 @@ RunRecorder::RunRecorder(components::Bus& bus, RunRecorderConfig config)
         if (s.run_id() != config_.run_id.c_str()) return;
         for (const auto& id : s.lost_vehicle_ids())
           if (Track* t = track(id.to_string())) t->out.lost = true;
-        if (s.phase() >= 3) {
+        if (components::run_ended(s.phase())) {
           run_over_ = true;
           final_period_ = s.period();
           end_t_s_ = mission_t(s.t_s());
@@ -61,7 +62,7 @@ void RunRecorder::step(Clock::time_point) {
   msg::VehicleAnnounce a;
   a.vehicle_id("scorer");
   a.run_id(config_.run_id);
-  a.kind("observer");
+  a.kind(msg::VehicleAnnounce_Constants::KIND_OBSERVER);
   announce_out_.publish(a);
   announced_ = true;
 }

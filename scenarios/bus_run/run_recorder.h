@@ -36,6 +36,21 @@ struct RunRecorderConfig {
   std::vector<std::pair<std::string, std::vector<std::string>>> vehicles;
 };
 
+// Ports (topics: components/topics.h; the wire contract: idl/README.md):
+//
+//   in   plume/vehicle_state      VehicleState       reliable  poses (first time near the source),
+//                                                               end time, mission_complete; the trace
+//   in   plume/sensor_reading     SensorReading      reliable  the samples, for the trace
+//   in   plume/lcdp_event         LcdpEvent          reliable  each vehicle's LCDPs
+//   in   plume/source_declaration SourceDeclaration  reliable  each vehicle's declarations
+//   in   plume/run_status         RunStatus          latched   lost vehicles; the end of the run
+//   out  plume/vehicle_announce   VehicleAnnounce    latched   once, as "scorer" of kind KIND_OBSERVER,
+//                                                               after matching the world and every vehicle
+//
+// Samples of vehicles it was not configured with, and RunStatus of other
+// runs, are ignored. Parameters: RunRecorderConfig above; `plume score` sets
+// them from the scenario and --trace.
+
 class RunRecorder final : public components::Component {
  public:
   RunRecorder(components::Bus& bus, RunRecorderConfig config);

@@ -1,5 +1,6 @@
 #include "tests/components/ticker_echo.h"
 
+#include "components/run_phase.h"
 #include "components/topics.h"
 
 namespace plume::components::testing {
@@ -57,7 +58,7 @@ void Ticker::step(Clock::time_point now) {
       done_ = true;
       msg::RunStatus status;
       status.run_id("ticker");
-      status.phase(3);
+      status.phase(msg::RunStatus_Constants::PHASE_FINISHED);
       status.period(master_.round());
       status.live_vehicles(static_cast<std::uint32_t>(master_.live().size()));
       status_out_.publish(status);
@@ -76,7 +77,7 @@ Echo::Echo(Bus& bus, std::string id, std::string kind)
       answer_out_(bus.advertise(topics::kVehicleState)),
       step_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
       status_in_(bus.subscribe(topics::kRunStatus,
-                               [this](const msg::RunStatus& s) { master_finished_ = s.phase() >= 3; })) {
+                               [this](const msg::RunStatus& s) { master_finished_ = run_ended(s.phase()); })) {
   msg::VehicleAnnounce a;
   a.vehicle_id(id_);
   a.kind(kind);

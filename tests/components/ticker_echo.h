@@ -65,7 +65,7 @@ class Ticker final : public Component {
 
 class Echo final : public Component {
  public:
-  Echo(Bus& bus, std::string id, std::string kind = "native");
+  Echo(Bus& bus, std::string id, std::string kind = plume_msgs::msg::VehicleAnnounce_Constants::KIND_NATIVE);
   bool finished() const override { return master_finished_; }
   std::uint32_t rounds_answered() const { return rounds_answered_; }
 

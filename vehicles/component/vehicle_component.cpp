@@ -2,12 +2,23 @@
 
 #include <stdexcept>
 
+#include "components/run_phase.h"
 #include "components/topics.h"
 
 namespace plume::vehicles {
 
 namespace msg = plume_msgs::msg;
 namespace topics = components::topics;
+
+namespace {
+// The agent's Mode values are the wire's VehicleState.mode codes (mode.h).
+namespace modes = msg::VehicleState_Constants;
+static_assert(static_cast<std::uint8_t>(Mode::kFindPlume) == modes::MODE_FIND_PLUME);
+static_assert(static_cast<std::uint8_t>(Mode::kMaintainPlume) == modes::MODE_MAINTAIN_PLUME);
+static_assert(static_cast<std::uint8_t>(Mode::kReacquirePlume) == modes::MODE_REACQUIRE_PLUME);
+static_assert(static_cast<std::uint8_t>(Mode::kReturnHome) == modes::MODE_RETURN_HOME);
+static_assert(static_cast<std::uint8_t>(Mode::kDone) == modes::MODE_DONE);
+}  // namespace
 
 VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig config)
     : config_(std::move(config)),
@@ -19,7 +30,7 @@ VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig 
       reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
       status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s) {
         if (!config_.run_id.empty() && s.run_id() != config_.run_id.c_str()) return;
-        if (s.phase() >= 3) {
+        if (components::run_ended(s.phase())) {
           run_over_ = true;
           end_reason_ = s.reason().to_string();
         }
@@ -33,7 +44,7 @@ VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig 
   a.run_id(config_.run_id);
   a.home_x_m(config_.home_m.x());
   a.home_y_m(config_.home_m.y());
-  a.kind("native");
+  a.kind(msg::VehicleAnnounce_Constants::KIND_NATIVE);
   announce_out_.publish(a);
 }
 

@@ -35,6 +35,22 @@ struct VehicleComponentConfig {
   AgentParams agent;
 };
 
+// Ports (topics: components/topics.h; the wire contract: idl/README.md):
+//
+//   in   plume/run_info          RunInfo            latched   the run it joins (run_id), dt, control
+//                                                              period, mission window, area, observers
+//   in   plume/sensor_reading    SensorReading      reliable  its own (vehicle_id): samples of the last
+//                                                              period, neighbours
+//   in   plume/run_status        RunStatus          latched   leaves when the run has ended
+//   out  plume/vehicle_announce  VehicleAnnounce    latched   once, at construction (KIND_NATIVE, home)
+//   out  plume/vehicle_state     VehicleState       reliable  each period: its poses, mode (MODE_*),
+//                                                              mission_complete; once the world and every
+//                                                              observer have matched it
+//   out  plume/lcdp_event        LcdpEvent          reliable  each LCDP recorded
+//   out  plume/source_declaration SourceDeclaration reliable  each declaration
+//
+// Parameters: VehicleComponentConfig above; `plume vehicle --id` takes them
+// from the scenario's vehicle of that id.
 class VehicleComponent final : public components::Component {
  public:
   VehicleComponent(components::Bus& bus, VehicleComponentConfig config);

@@ -9,6 +9,7 @@
 namespace plume::world {
 
 namespace msg = plume_msgs::msg;
+namespace phases = plume_msgs::msg::RunStatus_Constants;
 namespace topics = components::topics;
 
 namespace {
@@ -48,10 +49,10 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
 }
 
 void WorldService::on_announce(const msg::VehicleAnnounce& a) {
-  if (phase_ != RunPhase::kWaiting) return;  // the run's vehicles are fixed once it starts
+  if (phase_ != phases::PHASE_WAITING) return;  // the run's vehicles are fixed once it starts
   if (a.run_id().size() > 0 && a.run_id() != config_.run_id.c_str()) return;
   const std::string id = a.vehicle_id().to_string();
-  if (a.kind() == "observer") {
+  if (a.kind() == msg::VehicleAnnounce_Constants::KIND_OBSERVER) {
     if (std::find(observers_.begin(), observers_.end(), id) == observers_.end()) observers_.push_back(id);
     return;
   }
@@ -68,7 +69,7 @@ void WorldService::on_announce(const msg::VehicleAnnounce& a) {
 }
 
 void WorldService::on_state(const msg::VehicleState& s) {
-  if (phase_ != RunPhase::kRunning) return;
+  if (phase_ != phases::PHASE_RUNNING) return;
   const std::string id = s.vehicle_id().to_string();
   const bool current = master_.on_answer(id, s.period());
   auto it = vehicles_.find(id);
@@ -87,7 +88,7 @@ void WorldService::on_state(const msg::VehicleState& s) {
 }
 
 void WorldService::spin_up() {
-  phase_ = RunPhase::kSpinUp;
+  phase_ = phases::PHASE_SPIN_UP;
   publish_status("spin-up");
   model_.advance(config_.spin_up_s);
 }
@@ -95,7 +96,7 @@ void WorldService::spin_up() {
 // The step after the spin-up, so `now` (the mission's wall-clock start) is
 // taken after it.
 void WorldService::start_mission(Clock::time_point now) {
-  phase_ = RunPhase::kRunning;
+  phase_ = phases::PHASE_RUNNING;
   mission_started_ = now;
   next_snapshot_s_ = model_.time_s();
   for (auto& [id, slot] : vehicles_) slot.reading.t_s(model_.time_s());
@@ -170,16 +171,16 @@ void WorldService::advance_period() {
 void WorldService::step(Clock::time_point now) {
   now_ = now;
   switch (phase_) {
-    case RunPhase::kWaiting:
+    case phases::PHASE_WAITING:
       if (master_.live().size() >= config_.expected_vehicles && observers_.size() >= config_.expected_observers &&
           reading_out_.matched_readers() >= config_.expected_vehicles + config_.expected_observers) {
         spin_up();
       }
       return;
-    case RunPhase::kSpinUp:
+    case phases::PHASE_SPIN_UP:
       start_mission(now);
       return;
-    case RunPhase::kRunning:
+    case phases::PHASE_RUNNING:
       break;
     default:
       return;
@@ -256,7 +257,7 @@ void WorldService::publish_clock() {
 }
 
 void WorldService::finish(const std::string& reason, Clock::time_point now) {
-  phase_ = RunPhase::kFinished;
+  phase_ = phases::PHASE_FINISHED;
   mission_wall_s_ = std::chrono::duration<double>(now - mission_started_).count();
   publish_status(reason);
 }
@@ -264,7 +265,7 @@ void WorldService::finish(const std::string& reason, Clock::time_point now) {
 void WorldService::publish_status(const std::string& reason) {
   msg::RunStatus status;
   status.run_id(config_.run_id);
-  status.phase(static_cast<std::uint8_t>(phase_));
+  status.phase(phase_);
   status.period(period_);
   status.t_s(model_.time_s());
   status.live_vehicles(static_cast<std::uint32_t>(master_.live().size()));

@@ -2,11 +2,12 @@
 // The world service: the plume world as a component, and the lock-step clock
 // master (DESIGN.md, "Lock-step time"). It learns the vehicles from
 // VehicleAnnounce, spins the plume up, and then once per control period takes
-// each vehicle's poses for the period (VehicleState k), advances the plume at
-// dt while sampling each vehicle's instrument at its pose of each step, and
-// returns the period's samples in one SensorReading (k+1) per vehicle. A
-// vehicle silent past the answer timeout is dropped and named in RunStatus.
-// Ground truth (the source position) never goes on a topic.
+// each vehicle's poses for the period (VehicleState k), runs the world's
+// period on them (world/period.h: the plume advances at dt while each
+// vehicle's instrument samples it at its pose of each step), and returns the
+// period's samples in one SensorReading (k+1) per vehicle. A vehicle silent
+// past the answer timeout is dropped and named in RunStatus. Ground truth
+// (the source position) never goes on a topic.
 
 #include <cstdint>
 #include <map>
@@ -17,6 +18,7 @@
 #include "components/bus.h"
 #include "components/component.h"
 #include "components/lockstep_master.h"
+#include "components/run_phase.h"
 #include "plume_msgs/msg/PlumeSnapshot.h"
 #include "plume_msgs/msg/RunInfo.h"
 #include "plume_msgs/msg/RunStatus.h"
@@ -42,30 +44,45 @@ struct WorldServiceConfig {
   int steps_per_period = 10;   // world steps per control period
   std::size_t expected_vehicles = 1;
   // Listeners that must see every reading from the start (the scorer). They
-  // announce themselves with VehicleAnnounce.kind "observer" once they have
+  // announce themselves with VehicleAnnounce.kind KIND_OBSERVER once they have
   // matched every writer they read; the run starts when all have, and the
   // SensorReading writer has matched vehicles + observers.
   std::size_t expected_observers = 0;
   double snapshot_period_s = 0.0;  // PlumeSnapshot every this many simulated seconds; 0 = none
-  bool publish_clock = false;
+  bool publish_clock = false;  // simulated time on "clock" every period
   // Real-time mode: > 0 paces the world by the wall clock at this many
   // simulated seconds per wall second and uses each vehicle's latest answer
   // instead of waiting for it (for vehicles that cannot step); a vehicle whose
   // latest answer is older than the period holds its last pose. 0 = lock-step.
-  double realtime_speed = 0.0;      // simulated time on "clock" (rt/clock with ROS 2 naming), every period
+  double realtime_speed = 0.0;
   components::LockstepMaster::Options lockstep;
 };
 
-enum class RunPhase : std::uint8_t { kWaiting = 0, kSpinUp = 1, kRunning = 2, kFinished = 3, kAborted = 4 };
+// Ports (topics: components/topics.h; the wire contract: idl/README.md):
+//
+//   in   plume/vehicle_announce  VehicleAnnounce  latched   vehicles (by id) and observers
+//                                                            (KIND_OBSERVER) join while waiting
+//   in   plume/vehicle_state     VehicleState     reliable  each live vehicle's poses for period k
+//   out  plume/run_info          RunInfo          latched   once, at construction
+//   out  plume/sensor_reading    SensorReading    reliable  per live vehicle and period: the samples
+//                                                            of period k-1, neighbours; re-sent to the silent
+//   out  plume/run_status        RunStatus        latched   each phase (PHASE_*), lost vehicles, the end
+//   out  plume/plume_snapshot    PlumeSnapshot    reliable  every snapshot_period_s of simulated time
+//   out  clock                   Clock            reliable  simulated time every period, if publish_clock
+//                                                            (rosgraph_msgs; rt/clock with ROS 2 naming)
+//
+// Parameters: WorldServiceConfig above; `plume world` sets them from the
+// scenario and --observers, --answer-timeout, --realtime, --speed, --ros2.
 
 class WorldService final : public components::Component {
  public:
   WorldService(components::Bus& bus, WorldServiceConfig config);
 
   void step(Clock::time_point now) override;
-  bool finished() const override { return phase_ == RunPhase::kFinished || phase_ == RunPhase::kAborted; }
+  bool finished() const override { return components::run_ended(phase_); }
 
-  RunPhase phase() const { return phase_; }
+  // RunStatus.phase: one of plume_msgs::msg::RunStatus_Constants::PHASE_*.
+  std::uint8_t phase() const { return phase_; }
   double mission_time_s() const { return model_.time_s() - config_.spin_up_s; }
   const std::vector<std::string>& lost_vehicles() const { return master_.dropped(); }
   const PlumeModel& model() const { return model_; }
@@ -112,7 +129,7 @@ class WorldService final : public components::Component {
   std::vector<PeriodVehicle> period_vehicles_;
   MissionWindow window_;
   Clock::time_point now_{};  // the latest step()'s time, for handlers
-  RunPhase phase_ = RunPhase::kWaiting;
+  std::uint8_t phase_ = plume_msgs::msg::RunStatus_Constants::PHASE_WAITING;
   std::uint32_t period_ = 0;
   double next_snapshot_s_ = 0.0;
   Clock::time_point mission_started_{};
