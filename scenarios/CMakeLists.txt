@@ -20,6 +20,12 @@ add_library(plume_scenarios STATIC
   scenario_loader.cpp
   single_run.cpp
   results_runs.cpp
+  runs_check.cpp
+  scenario_digest.cpp
+  durable_write.cpp
+  folder_lock.cpp
+  json_depth.cpp
+  work_limits.cpp
   results_summary.cpp
   results_table.cpp
   results_trace.cpp

@@ -11,9 +11,13 @@
 #include <mutex>
 #include <thread>
 
+#include "scenarios/durable_write.h"
+#include "scenarios/results_files.h"
 #include "scenarios/results_runs.h"
 #include "scenarios/results_table.h"
 #include "scenarios/results_trace.h"
+#include "scenarios/runs_check.h"
+#include "scenarios/scenario_digest.h"
 #include "scenarios/scenario_loader.h"
 
 namespace plume::scenarios {
@@ -22,12 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::size_t lines_per_run(const Scenario& scenario) {
-  std::size_t n = 0;
-  for (const VehicleSpec& v : scenario.vehicles) n += declarator_names(v).size();
-  return n;
-}
 
 json read_json_file(const fs::path& path) {
   std::ifstream in(path);
@@ -50,31 +48,41 @@ json batch_json(std::uint32_t shard_index, std::uint32_t shard_count) {
   return {{"shard_index", shard_index}, {"shard_count", shard_count}};
 }
 
-// The complete runs at the head of runs.jsonl (the writer only ever appends
-// whole runs in order, so anything after them is an interrupted tail). With
-// cut_file the file is cut after them, ready to append to.
-std::vector<Score> resume_prefix(const fs::path& runs_path, const std::vector<std::uint32_t>& order,
-                                 std::size_t per_run, bool cut_file) {
-  RunsFileContent content;
-  try {
-    content = read_runs_jsonl(runs_path);
-  } catch (const std::exception& e) {
-    throw BatchError(e.what());
+// A folder belongs to one scenario, one shard and a batch that never
+// shrinks; a non-empty folder without scenario.json belongs to someone else.
+void check_folder_is_this_batch(const fs::path& dir, const Scenario& scenario, const json& shard) {
+  const fs::path scenario_path = dir / results_files::kScenario;
+  const fs::path batch_path = dir / results_files::kBatch;
+  if (!fs::exists(scenario_path)) {
+    if (is_fresh_results_folder(dir)) return;
+    throw BatchError(dir.string() + " is not empty and holds no " + results_files::kScenario +
+                     ": it is not a results folder of plume run (or has lost its scenario); choose another --out");
   }
-  std::vector<Score> kept;
-  std::uintmax_t kept_bytes = 0;
-  std::size_t line = 0;
-  for (std::size_t k = 0; k < order.size() && per_run > 0; ++k) {
-    if (line + per_run > content.scores.size()) break;
-    bool whole = true;
-    for (std::size_t i = 0; i < per_run; ++i) whole = whole && content.scores[line + i].run == order[k];
-    if (!whole) break;
-    for (std::size_t i = 0; i < per_run; ++i) kept.push_back(content.scores[line + i]);
-    line += per_run;
-    kept_bytes = content.line_end_bytes[line - 1];
+  const Scenario earlier = load_scenario_file(scenario_path);
+  if (identity_of(earlier) != identity_of(scenario)) {
+    throw BatchError(dir.string() + " holds results of a different scenario (" + scenario_path.string() +
+                     "); choose another --out");
   }
-  if (cut_file && fs::exists(runs_path) && fs::file_size(runs_path) != kept_bytes) fs::resize_file(runs_path, kept_bytes);
-  return kept;
+  if (scenario.runs < earlier.runs) {
+    throw BatchError(dir.string() + " holds a batch of " + std::to_string(earlier.runs) + " runs (" +
+                     scenario_path.string() + "); asking for " + std::to_string(scenario.runs) +
+                     " would drop runs: pass --runs " + std::to_string(earlier.runs) +
+                     " (or more) to resume it, or choose another --out");
+  }
+  if (!fs::exists(batch_path)) {
+    throw BatchError(batch_path.string() + " is missing: cannot tell which shard " + dir.string() +
+                     " holds; choose another --out");
+  }
+  if (read_json_file(batch_path) != shard) {
+    throw BatchError(dir.string() + " holds shard " + read_json_file(batch_path).dump() + ", not " + shard.dump());
+  }
+}
+
+// Writes batch.json, then scenario.json: a folder with scenario.json always
+// says which shard it holds.
+void write_folder_identity(const fs::path& dir, const Scenario& scenario, const json& shard) {
+  write_text_file_atomically(dir / results_files::kBatch, shard.dump(2) + "\n");
+  write_text_file_atomically(dir / results_files::kScenario, scenario_to_json(scenario).dump(2) + "\n");
 }
 
 std::map<std::string, std::string> labels_of(const Scenario& scenario) {
@@ -114,11 +122,11 @@ std::pair<std::uint32_t, std::uint32_t> parse_shard(const std::string& text) {
 GroupedSummary write_summary_files(const fs::path& dir, const Scenario& scenario,
                                    const std::vector<Score>& scores, const BatchInfo& info) {
   GroupedSummary grouped = summarize_grouped(scores);
-  write_text_file_atomically(dir / "summary.json", summary_file_json(grouped, info).dump(2) + "\n");
+  write_text_file_atomically(dir / results_files::kSummary, summary_file_json(grouped, info).dump(2) + "\n");
   TableInfo table;
   table.batch = info;
   table.declarator_parameters = labels_of(scenario);
-  write_text_file_atomically(dir / "table.md", table_markdown(grouped, table));
+  write_text_file_atomically(dir / results_files::kTable, table_markdown(grouped, table));
   return grouped;
 }
 
@@ -129,35 +137,25 @@ BatchResult run_batch(const Scenario& scenario, const BatchOptions& options, con
     throw BatchError("shard index must be below the shard count");
   }
   const fs::path dir = options.out_dir;
-  fs::create_directories(dir);
+  const std::shared_ptr<const FolderLock> lock =
+      options.folder_lock ? options.folder_lock : std::make_shared<FolderLock>(dir, "plume run");
+  BatchResult result;
 
-  // A folder belongs to one scenario and one shard; refuse to mix results.
-  const fs::path scenario_path = dir / "scenario.json";
-  const fs::path batch_path = dir / "batch.json";
   const json shard = batch_json(options.shard_index, options.shard_count);
-  if (fs::exists(scenario_path)) {
-    const Scenario earlier = load_scenario_file(scenario_path);
-    if (identity_of(earlier) != identity_of(scenario)) {
-      throw BatchError(dir.string() + " holds results of a different scenario (" +
-                       scenario_path.string() + "); choose another --out");
-    }
-    if (fs::exists(batch_path) && read_json_file(batch_path) != shard) {
-      throw BatchError(dir.string() + " holds shard " + read_json_file(batch_path).dump() +
-                       ", not " + shard.dump());
-    }
-  }
-  write_text_file_atomically(scenario_path, scenario_to_json(scenario).dump(2) + "\n");
-  write_text_file_atomically(batch_path, shard.dump(2) + "\n");
-
+  check_folder_is_this_batch(dir, scenario, shard);
   const std::vector<std::uint32_t> order =
       shard_run_indices(scenario.runs, options.shard_index, options.shard_count);
-  const std::size_t per_run = lines_per_run(scenario);
-  const fs::path runs_path = dir / "runs.jsonl";
+  const fs::path runs_path = dir / results_files::kRuns;
+  // Every line is checked before anything is written, so a refused folder is left as it was.
+  const CheckedRuns resumed = check_runs_file(runs_path, scenario, order);
+  write_folder_identity(dir, scenario, shard);
+  // Only an unfinished run (or half a line) follows the complete runs; it runs again.
+  if (resumed.file_bytes > resumed.bytes) fs::resize_file(runs_path, resumed.bytes);
+  std::error_code ignored;
+  fs::remove_all(dir / results_files::kTempDir, ignored);  // scratch files of a killed batch
 
-  BatchResult result;
+  const std::size_t first = resumed.runs;
   result.runs_in_shard = static_cast<std::uint32_t>(order.size());
-  std::vector<Score> resumed = resume_prefix(runs_path, order, per_run, true);
-  const std::size_t first = per_run ? resumed.size() / per_run : 0;
   result.runs_resumed = static_cast<std::uint32_t>(first);
 
   // Progress shows successes per declarator over (run, vehicle) pairs so far.
@@ -172,12 +170,12 @@ BatchResult run_batch(const Scenario& scenario, const BatchOptions& options, con
     }
   };
   const auto vehicles_n = static_cast<std::uint32_t>(scenario.vehicles.size());
-  count(resumed);
+  count(resumed.scores);
 
   Progress progress(stderr, options.progress, result.runs_in_shard, result.runs_resumed);
-  std::vector<std::vector<Score>> fresh(order.size() - first);
-  {
-    OrderedRunsWriter writer(runs_path);
+  const std::size_t to_run = order.size() - first;
+  try {
+    OrderedRunsWriter writer(runs_path, LineIdentity{scenario_digest(scenario), scenario.master_seed});
     const ScoringParams scoring = scoring_params(scenario);
     std::atomic<std::size_t> next{first};
     std::atomic<bool> failed{false};
@@ -197,10 +195,12 @@ BatchResult run_batch(const Scenario& scenario, const BatchOptions& options, con
             for (const VehicleRunResult& v : r.vehicles) write_trace_csv(trace_path(dir, index, v.id), v);
           }
           std::vector<Score> scores = score_run(scoring, r);
-          fresh[k - first] = scores;
+          {
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            count(scores);
+          }
           writer.submit(k - first, std::move(scores));
           std::lock_guard<std::mutex> lock(progress_mutex);
-          count(fresh[k - first]);
           ++done;
           progress.update(done, successes, done * vehicles_n);
         } catch (...) {
@@ -212,8 +212,8 @@ BatchResult run_batch(const Scenario& scenario, const BatchOptions& options, con
     };
 
     unsigned jobs = options.jobs ? options.jobs : std::max(1U, std::thread::hardware_concurrency());
-    jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(fresh.size(), 1)));
-    if (fresh.empty()) {
+    jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(to_run, 1)));
+    if (to_run == 0) {
       progress.update(done, successes, done * vehicles_n);
     } else if (jobs <= 1) {
       worker();
@@ -224,11 +224,21 @@ BatchResult run_batch(const Scenario& scenario, const BatchOptions& options, con
     }
     progress.finish();
     if (error) std::rethrow_exception(error);
+    writer.finish();
+  } catch (const WriteError& e) {
+    throw WriteError(std::string(e.what()) + "; " + dir.string() +
+                     " keeps every run written before: run the same command again to resume it");
   }
+  fs::remove(dir / results_files::kTempDir, ignored);
 
-  result.runs_executed = static_cast<std::uint32_t>(fresh.size());
-  result.scores = std::move(resumed);
-  for (auto& s : fresh) result.scores.insert(result.scores.end(), s.begin(), s.end());
+  result.runs_executed = static_cast<std::uint32_t>(to_run);
+  // The summaries come from the lines on disk, checked once more.
+  CheckedRuns written = check_runs_file(runs_path, scenario, order);
+  if (written.runs != order.size()) {
+    throw std::runtime_error(runs_path.string() + " holds " + std::to_string(written.runs) + " of " +
+                             std::to_string(order.size()) + " runs after the batch");
+  }
+  result.scores = std::move(written.scores);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   BatchInfo info;
@@ -242,24 +252,35 @@ BatchResult run_batch(const Scenario& scenario, const BatchOptions& options, con
   return result;
 }
 
-BatchResult merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path& out_dir) {
+BatchResult merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path& out_dir,
+                         std::shared_ptr<const FolderLock> out_lock) {
   const auto t0 = std::chrono::steady_clock::now();
   if (shard_dirs.empty()) throw BatchError("merge: no shard folders given");
+  for (const fs::path& dir : shard_dirs) {
+    std::error_code ec;
+    if (fs::exists(out_dir) && fs::equivalent(dir, out_dir, ec)) throw BatchError("merge: the output folder is one of the shards");
+    if (!fs::is_directory(dir)) throw BatchError("merge: " + dir.string() + ": no such results folder");
+  }
+  if (!out_lock) out_lock = std::make_shared<FolderLock>(out_dir, "plume merge");
+  BatchResult result;
+  // No shard may change while it is read.
+  std::vector<std::unique_ptr<FolderLock>> shard_locks;
+  for (const fs::path& dir : shard_dirs) shard_locks.push_back(std::make_unique<FolderLock>(dir, "plume merge"));
+
   std::optional<Scenario> scenario;
   std::map<std::uint32_t, std::vector<Score>> by_run;
   double wall_time_s = 0.0;
   std::uint32_t shard_count = 0;
   std::vector<bool> seen_shard;
   for (const fs::path& dir : shard_dirs) {
-    if (fs::exists(out_dir) && fs::equivalent(dir, out_dir)) throw BatchError("merge: the output folder is one of the shards");
-    const Scenario s = load_scenario_file(dir / "scenario.json");
+    const Scenario s = load_scenario_file(dir / results_files::kScenario);
     if (!scenario) {
       scenario = s;
     } else if (identity_of(s) != identity_of(*scenario) || s.runs != scenario->runs) {
       throw BatchError("merge: " + dir.string() + " holds a different scenario from " +
                        shard_dirs.front().string());
     }
-    const json b = read_json_file(dir / "batch.json");
+    const json b = read_json_file(dir / results_files::kBatch);
     const auto count = b.at("shard_count").get<std::uint32_t>();
     const auto index = b.at("shard_index").get<std::uint32_t>();
     if (shard_count == 0) {
@@ -273,18 +294,15 @@ BatchResult merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path
       throw BatchError("merge: shard " + std::to_string(index) + " given twice");
     }
     seen_shard[index] = true;
-    std::vector<Score> kept = resume_prefix(dir / "runs.jsonl", shard_run_indices(s.runs, index, count),
-                                            lines_per_run(s), false);
-    const std::size_t expected = shard_run_indices(s.runs, index, count).size();
-    const std::size_t per_run = lines_per_run(s);
-    if (per_run && kept.size() / per_run != expected) {
-      throw BatchError("merge: " + dir.string() + " has " + std::to_string(kept.size() / per_run) +
-                       " of its " + std::to_string(expected) +
-                       " runs; rerun `plume run` into it to finish the shard");
+    const std::vector<std::uint32_t> order = shard_run_indices(s.runs, index, count);
+    CheckedRuns kept = check_runs_file(dir / results_files::kRuns, s, order);
+    if (kept.runs != order.size()) {
+      throw BatchError("merge: " + dir.string() + " has " + std::to_string(kept.runs) + " of its " +
+                       std::to_string(order.size()) + " runs; rerun `plume run` into it to finish the shard");
     }
-    for (Score& sc : kept) by_run[sc.run].push_back(std::move(sc));
-    if (fs::exists(dir / "summary.json")) {
-      wall_time_s += read_json_file(dir / "summary.json").value("wall_time_s", 0.0);
+    for (Score& sc : kept.scores) by_run[sc.run].push_back(std::move(sc));
+    if (fs::exists(dir / results_files::kSummary)) {
+      wall_time_s += read_json_file(dir / results_files::kSummary).value("wall_time_s", 0.0);
     }
   }
   for (std::uint32_t i = 0; i < shard_count; ++i) {
@@ -293,20 +311,34 @@ BatchResult merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path
                        " is missing");
     }
   }
-  fs::create_directories(out_dir);
-  BatchResult result;
+  const LineIdentity identity{scenario_digest(*scenario), scenario->master_seed};
+  std::string text;
   for (auto& [run, scores] : by_run) {
-    result.scores.insert(result.scores.end(), scores.begin(), scores.end());
+    for (const Score& sc : scores) text += score_to_json_line(sc, identity) + '\n';
   }
-  {
-    std::string text;
-    for (const Score& sc : result.scores) text += score_to_json_line(sc) + '\n';
-    write_text_file_atomically(out_dir / "runs.jsonl", text);
+
+  // The output is new, or an earlier merge of this same batch (which the
+  // shards then reproduce line for line); anything else is another batch.
+  const json whole = batch_json(0, 1);
+  const fs::path runs_path = out_dir / results_files::kRuns;
+  if (!is_fresh_results_folder(out_dir)) {
+    check_folder_is_this_batch(out_dir, *scenario, whole);
+    const Scenario earlier = load_scenario_file(out_dir / results_files::kScenario);
+    std::ifstream in(runs_path, std::ios::binary);
+    const std::string existing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (earlier.runs != scenario->runs || text.compare(0, existing.size(), existing) != 0) {
+      throw BatchError("merge: " + out_dir.string() + " holds another batch's results (" +
+                       std::to_string(earlier.runs) + " runs, lines the shards do not reproduce); "
+                       "choose a new --out");
+    }
   }
-  write_text_file_atomically(out_dir / "scenario.json", scenario_to_json(*scenario).dump(2) + "\n");
-  write_text_file_atomically(out_dir / "batch.json", batch_json(0, 1).dump(2) + "\n");
+  write_folder_identity(out_dir, *scenario, whole);
+  write_text_file_atomically(runs_path, text);
+
+  const CheckedRuns written = check_runs_file(runs_path, *scenario, shard_run_indices(scenario->runs, 0, 1));
+  result.scores = written.scores;
   result.runs_in_shard = scenario->runs;
-  result.runs_resumed = static_cast<std::uint32_t>(by_run.size());
+  result.runs_resumed = static_cast<std::uint32_t>(written.runs);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   BatchInfo info;

@@ -7,15 +7,20 @@
 //   summary.json   Table I fields per declarator (and per vehicle)
 //   table.md       Table I beside the paper's
 //   trace/         with trace_runs > 0: trajectories of the first runs
-// Rerunning into a folder resumes it: completed runs are kept and skipped.
-// Results never depend on the number of threads.
+// One writer at a time (folder_lock.h). Rerunning into a folder resumes it:
+// every line is checked against the scenario (runs_check.h), completed runs
+// are kept and skipped, and a folder is never shrunk or adopted. Results
+// never depend on the number of threads.
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
+#include "scenarios/batch_error.h"
+#include "scenarios/folder_lock.h"
 #include "scenarios/progress.h"
 #include "scenarios/results_summary.h"
 #include "scenarios/scenario.h"
@@ -24,12 +29,6 @@
 
 namespace plume::scenarios {
 
-// A user error about the batch (bad shard, a folder holding another scenario).
-class BatchError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 struct BatchOptions {
   unsigned jobs = 0;                 // worker threads; 0 = hardware threads
   std::filesystem::path out_dir;     // required
@@ -37,6 +36,9 @@ struct BatchOptions {
   std::uint32_t shard_count = 1;
   std::uint32_t trace_runs = 0;      // write trajectories of runs 0 .. trace_runs-1
   Progress::Style progress = Progress::Style::kAuto;
+  // The caller's lock on out_dir, to hold it beyond the batch (plume run
+  // writes the report under it); without one the batch locks the folder itself.
+  std::shared_ptr<const FolderLock> folder_lock;
 };
 
 using RunFunction = std::function<RunResult(const Scenario&, std::uint32_t run_index,
@@ -68,7 +70,9 @@ GroupedSummary write_summary_files(const std::filesystem::path& dir, const Scena
 // plume merge: joins shard folders (same scenario, disjoint runs) into
 // `out_dir` with one runs.jsonl in run order and the summary an unsharded
 // batch would give. Throws BatchError.
+// `out_lock`: as BatchOptions::folder_lock, for out_dir.
 BatchResult merge_shards(const std::vector<std::filesystem::path>& shard_dirs,
-                         const std::filesystem::path& out_dir);
+                         const std::filesystem::path& out_dir,
+                         std::shared_ptr<const FolderLock> out_lock = nullptr);
 
 }  // namespace plume::scenarios

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 
 namespace plume::scenarios {
 
@@ -24,9 +23,11 @@ std::optional<double> get_opt(const json& j, const char* key) {
 
 }  // namespace
 
-std::string score_to_json_line(const Score& s) {
+std::string score_to_json_line(const Score& s, const LineIdentity& identity) {
   // nlohmann's ordered_json keeps the documented field order in every line.
   nlohmann::ordered_json j;
+  j["scenario_digest"] = identity.scenario_digest;
+  j["master_seed"] = identity.master_seed;
   j["run"] = s.run;
   j["seed"] = s.seed;
   j["vehicle"] = s.vehicle;
@@ -43,8 +44,9 @@ std::string score_to_json_line(const Score& s) {
   return j.dump();
 }
 
-Score score_from_json_line(const std::string& line) {
-  const json j = json::parse(line);  // throws json::parse_error
+namespace {
+
+Score score_from_json(const json& j) {
   if (!j.is_object()) throw std::runtime_error("not a JSON object");
   Score s;
   try {
@@ -69,6 +71,19 @@ Score score_from_json_line(const std::string& line) {
   return s;
 }
 
+std::optional<LineIdentity> identity_from_json(const json& j) {
+  if (!j.contains("scenario_digest") && !j.contains("master_seed")) return std::nullopt;
+  try {
+    return LineIdentity{j.at("scenario_digest").get<std::string>(), j.at("master_seed").get<std::uint64_t>()};
+  } catch (const json::exception& e) {
+    throw std::runtime_error(std::string("bad line identity: ") + e.what());
+  }
+}
+
+}  // namespace
+
+Score score_from_json_line(const std::string& line) { return score_from_json(json::parse(line)); }
+
 RunsFileContent read_runs_jsonl(const std::filesystem::path& path) {
   RunsFileContent out;
   std::ifstream in(path, std::ios::binary);
@@ -85,7 +100,9 @@ RunsFileContent read_runs_jsonl(const std::filesystem::path& path) {
     const bool complete = nl != std::string::npos;
     const std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
     try {
-      out.scores.push_back(score_from_json_line(line));
+      const json j = json::parse(line);
+      out.scores.push_back(score_from_json(j));
+      out.identities.push_back(identity_from_json(j));
     } catch (const std::exception& e) {
       if (!complete) {  // the writer was interrupted mid-line
         out.truncated_tail = true;
@@ -95,6 +112,7 @@ RunsFileContent read_runs_jsonl(const std::filesystem::path& path) {
     }
     if (!complete) {  // well-formed but unterminated: treat as cut short too
       out.scores.pop_back();
+      out.identities.pop_back();
       out.truncated_tail = true;
       break;
     }
@@ -105,16 +123,8 @@ RunsFileContent read_runs_jsonl(const std::filesystem::path& path) {
   return out;
 }
 
-OrderedRunsWriter::OrderedRunsWriter(const std::filesystem::path& path) : path_(path) {
-  file_ = std::fopen(path.string().c_str(), "ab");
-  if (!file_) {
-    throw std::system_error(errno, std::generic_category(), "cannot open " + path.string());
-  }
-}
-
-OrderedRunsWriter::~OrderedRunsWriter() {
-  if (file_) std::fclose(file_);
-}
+OrderedRunsWriter::OrderedRunsWriter(const std::filesystem::path& path, LineIdentity identity)
+    : file_(path), identity_(std::move(identity)) {}
 
 void OrderedRunsWriter::submit(std::size_t sequence, std::vector<Score> scores) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -122,15 +132,18 @@ void OrderedRunsWriter::submit(std::size_t sequence, std::vector<Score> scores) 
   bool wrote = false;
   for (auto it = pending_.find(next_); it != pending_.end(); it = pending_.find(next_)) {
     std::string block;
-    for (const Score& s : it->second) block += score_to_json_line(s) + '\n';
-    if (std::fwrite(block.data(), 1, block.size(), file_) != block.size()) {
-      throw std::system_error(errno, std::generic_category(), "cannot write " + path_.string());
-    }
+    for (const Score& s : it->second) block += score_to_json_line(s, identity_) + '\n';
+    file_.append(block);  // a run's lines in one write: a kill leaves whole runs or a torn tail
     pending_.erase(it);
     ++next_;
     wrote = true;
   }
-  if (wrote) std::fflush(file_);
+  if (wrote) file_.sync_every(std::chrono::seconds(1));
+}
+
+void OrderedRunsWriter::finish() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  file_.sync();
 }
 
 std::size_t OrderedRunsWriter::written() const {

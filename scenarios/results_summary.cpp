@@ -118,15 +118,4 @@ nlohmann::ordered_json summary_file_json(const GroupedSummary& grouped, const Ba
   return j;
 }
 
-void write_text_file_atomically(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 }  // namespace plume::scenarios

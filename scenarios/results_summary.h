@@ -34,8 +34,4 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j);
 
 nlohmann::ordered_json summary_file_json(const GroupedSummary& grouped, const BatchInfo& info);
 
-// Writes `content` to `path` through a temporary file and a rename, so a
-// reader never sees half a file.
-void write_text_file_atomically(const std::filesystem::path& path, const std::string& content);
-
 }  // namespace plume::scenarios

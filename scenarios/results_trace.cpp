@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "scenarios/results_files.h"
+
 namespace plume::scenarios {
 
 namespace {
@@ -21,7 +23,7 @@ std::filesystem::path trace_path(const std::filesystem::path& dir, std::uint32_t
                                  const std::string& vehicle_id) {
   char name[32];
   std::snprintf(name, sizeof name, "run_%05u_", run_index);
-  return dir / "trace" / (std::string(name) + vehicle_id + ".csv");
+  return dir / results_files::kTraceDir / (std::string(name) + vehicle_id + ".csv");
 }
 
 void write_trace_csv(const std::filesystem::path& path, const VehicleRunResult& vehicle) {

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "scenarios/embedded_schema.h"
+#include "scenarios/json_depth.h"
+#include "scenarios/work_limits.h"
 #include "vehicles/vehicle_agent.h"
 #include "vehicles/vehicle_config.h"
 #include "world/world_config.h"
@@ -87,6 +89,11 @@ Scenario load_scenario_file(const std::filesystem::path& path) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
+  const JsonDepth depth = json_nesting_depth(text);
+  if (depth.over_limit) {
+    throw ScenarioError({source + ": byte " + std::to_string(depth.offset + 1) + ": expected JSON nested at most " +
+                         std::to_string(kMaxScenarioNestingDepth) + " levels deep, found deeper (a scenario is 5)"});
+  }
   json doc;
   try {
     doc = json::parse(text);
@@ -194,6 +201,7 @@ Scenario scenario_from_json(json doc, const std::string& source) {
                             doc["mission"]["control_period_s"].dump() + " (" + std::to_string(steps) +
                             " steps)"));
   }
+  for (const SchemaProblem& p : work_limit_problems(s)) errors.push_back(at(source, p.pointer, p.message));
   if (errors.empty()) {
     try {
       world::validate(s.world);

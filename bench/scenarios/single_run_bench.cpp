@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "scenarios/results_runs.h"
+#include "scenarios/scenario_digest.h"
 #include "scenarios/scenario_loader.h"
 #include "scenarios/single_run.h"
 
@@ -35,9 +36,10 @@ void BM_ScoreAndFormatRun(benchmark::State& state) {
   const Scenario& s = paper();
   const RunResult r = run_single(s, 0, run_seed_for(s, 0), {});
   const ScoringParams p = scoring_params(s);
+  const LineIdentity identity{scenario_digest(s), s.master_seed};
   for (auto _ : state) {
     std::string lines;
-    for (const Score& sc : score_run(p, r)) lines += score_to_json_line(sc);
+    for (const Score& sc : score_run(p, r)) lines += score_to_json_line(sc, identity);
     benchmark::DoNotOptimize(lines);
   }
 }

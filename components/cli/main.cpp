@@ -11,9 +11,10 @@
 #include "plume_version.h"
 #include "scenarios/bus_run/bus_run.h"
 #include "scenarios/bus_run/process_commands.h"
-#include "scenarios/bus_run/process_run.h"
+#include "scenarios/bus_run/process_batch.h"
 #include "scenarios/cli/scenario_commands.h"
 #include "scenarios/report/report.h"
+#include "scenarios/results_files.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"plume-swarm: multi-vehicle chemical plume tracing studies over DDS"};
@@ -25,17 +26,11 @@ int main(int argc, char** argv) {
   // Fast DDS, one domain per concurrent run.
   namespace ps = plume::scenarios;
   ps::register_subcommands({
-      {"inprocess", [](const std::string&) { return ps::RunFunction(ps::run_single_inprocess); }},
-      {"dds",
-       [](const std::string& scenario_path) {
-         ps::ProcessRunOptions o;
-         o.scenario_path = scenario_path;
-         return ps::RunFunction([o](const ps::Scenario& s, std::uint32_t i, std::uint64_t seed,
-                                    const ps::RunOptions& ro) { return ps::run_in_processes(o, s, i, seed, ro); });
-       }},
+      {"inprocess", [](const ps::BusRunSetup&) { return ps::RunFunction(ps::run_single_inprocess); }},
+      {"dds", ps::process_run_function},
   }, [](const std::filesystem::path& dir) {
     plume::scenarios::report::write_report(dir);
-    std::printf("report: %s\n", (dir / "report.html").c_str());
+    std::printf("report: %s\n", (dir / ps::results_files::kReport).c_str());
   });
   plume::scenarios::report::register_subcommands();
   plume::scenarios::register_process_subcommands();

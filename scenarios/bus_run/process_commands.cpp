@@ -15,6 +15,7 @@
 #include "scenarios/bus_run/run_recorder.h"
 #include "scenarios/bus_run/run_result_json.h"
 #include "scenarios/cli/command_errors.h"
+#include "scenarios/cli/duration_option.h"
 #include "scenarios/scenario_loader.h"
 #include "vehicles/component/vehicle_component.h"
 #include "world/service/world_service.h"
@@ -46,10 +47,10 @@ void add_common(CLI::App* sub, CommonArgs& a) {
       ->check(CLI::IsMember({"shm", "udp"}));
   sub->add_flag("--ros2", a.ros2, "ROS 2 topic naming (rt/ prefix)");
   sub->add_option("--startup-timeout", a.startup_timeout_s, "Seconds to wait for the other components")
-      ->check(CLI::PositiveNumber);
+      ->check(duration_option_range());
   sub->add_option("--silence-timeout", a.silence_timeout_s,
                   "Seconds without a message after which the peers are taken to be gone")
-      ->check(CLI::PositiveNumber);
+      ->check(duration_option_range());
 }
 
 components::DdsBusOptions bus_options(const CommonArgs& a) {
@@ -185,7 +186,7 @@ void register_process_subcommands() {
     add_common(sub, *a);
     sub->add_option("--observers", *observers, "Listeners to wait for before starting (the scorer: 1)");
     sub->add_option("--answer-timeout", *answer_timeout, "Seconds before a silent vehicle is dropped")
-        ->check(CLI::PositiveNumber);
+        ->check(duration_option_range());
     sub->add_flag("--realtime", *realtime,
                   "Pace the world by the wall clock and use each vehicle's latest answer instead of waiting");
     sub->add_option("--speed", *speed, "With --realtime: simulated seconds per wall second")

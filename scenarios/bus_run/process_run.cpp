@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "components/process/child_process.h"
+#include "scenarios/bus_run/domain_claim.h"
 #include "scenarios/bus_run/run_result_json.h"
 
 namespace plume::scenarios {
@@ -24,10 +25,20 @@ std::string self_executable() { return fs::read_symlink("/proc/self/exe").string
 RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario, std::uint32_t run_index,
                            std::uint64_t run_seed, const RunOptions& run_options) {
   const std::string exe = o.plume_exe.empty() ? self_executable() : o.plume_exe;
-  const std::uint32_t domain = o.domain_base + run_index % 100;
-  const fs::path result_file = fs::temp_directory_path() /
-                               ("plume-run-" + std::to_string(getpid()) + "-" + std::to_string(run_index) + ".json");
+  const DomainClaim claim(o.domain_base, run_index, std::chrono::minutes(10), o.domain_lock_dir);
+  const std::uint32_t domain = claim.domain();
+  const fs::path scratch = o.scratch_dir.empty() ? fs::temp_directory_path() : o.scratch_dir;
+  fs::create_directories(scratch);
+  const fs::path result_file =
+      scratch / ("plume-run-" + std::to_string(getpid()) + "-" + std::to_string(run_index) + ".json");
   fs::remove(result_file);
+  struct RemoveOnExit {
+    fs::path path;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      fs::remove(path, ignored);
+    }
+  } remove_result{result_file};
 
   auto common = [&](const char* command) {
     std::vector<std::string> argv{exe, command, o.scenario_path, "--run", std::to_string(run_index),
@@ -84,9 +95,7 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
 
   std::ifstream in(result_file);
   if (!in) throw std::runtime_error(what + ": the scorer wrote no result to " + result_file.string());
-  RunResult result = nlohmann::json::parse(in).get<RunResult>();
-  fs::remove(result_file);
-  return result;
+  return nlohmann::json::parse(in).get<RunResult>();
 }
 
 }  // namespace plume::scenarios

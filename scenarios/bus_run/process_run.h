@@ -5,8 +5,10 @@
 // them, and reads the RunResult the scorer writes. A vehicle process that
 // dies is dropped by the world after the answer timeout and comes back as
 // lost; a world or scorer that dies fails the run with a clear message.
+// The run's scratch file is removed however the run ends.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "scenarios/run_result.h"
@@ -18,7 +20,13 @@ namespace plume::scenarios {
 struct ProcessRunOptions {
   std::string plume_exe;        // the plume binary (default: this process's own)
   std::string scenario_path;    // the scenario file the processes load
-  std::uint32_t domain_base = 100;  // run i uses domain domain_base + i % 100
+  // Each run claims a free domain of domain_base .. domain_base + 99 on this
+  // host (domain_claim.h), run i trying domain_base + i % 100 first.
+  std::uint32_t domain_base = 100;
+  std::filesystem::path domain_lock_dir = "/tmp";
+  // Where the scorer writes each run's result; a batch passes its results
+  // folder's tmp/. Empty: the system temp folder.
+  std::filesystem::path scratch_dir;
   std::string transport = "shm";
   bool ros2 = false;
   double answer_timeout_s = 2.0;

@@ -60,9 +60,10 @@ struct RunArgs {
   std::uint32_t trace = 0;
   bool quiet = false;
   std::string bus;
+  std::uint32_t domain_base = 100;
 };
 
-int run_command(const RunArgs& a, const RunFunction& run, const AfterBatch& after_batch) {
+int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatch& after_batch) {
   return run_reporting_errors([&] {
     Scenario s = load_scenario_file(a.scenario);
     if (a.runs) s.runs = *a.runs;
@@ -73,7 +74,8 @@ int run_command(const RunArgs& a, const RunFunction& run, const AfterBatch& afte
     o.out_dir = a.out.empty() ? fs::path("results") / (s.name + "-" + utc_stamp()) : fs::path(a.out);
     o.trace_runs = a.trace;
     o.progress = a.quiet ? Progress::Style::kOff : Progress::Style::kAuto;
-    const BatchResult r = run_batch(s, o, run);
+    o.folder_lock = std::make_shared<FolderLock>(o.out_dir, "plume run");  // held for the report too
+    const BatchResult r = run_batch(s, o, bus(BusRunSetup{o.out_dir, a.domain_base}));
     if (r.runs_resumed) {
       std::printf("resumed %u completed runs, ran %u\n", r.runs_resumed, r.runs_executed);
     }
@@ -106,7 +108,7 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out, 
       const Scenario s = load_scenario_file(paths.front() / "scenario.json");
       out_dir = fs::path("results") / (s.name + "-merged-" + utc_stamp());
     }
-    const BatchResult r = merge_shards(paths, out_dir);
+    const BatchResult r = merge_shards(paths, out_dir, std::make_shared<FolderLock>(out_dir, "plume merge"));
     std::printf("merged %zu shards, %u runs\n", paths.size(), r.runs_resumed);
     print_summary(out_dir, r);
     if (after_batch) after_batch(out_dir);
@@ -132,6 +134,10 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
     sub->add_option("--shard", args->shard, "Run only shard I of N (I/N, 0 <= I < N): runs i with i % N == I");
     sub->add_option("--trace", args->trace, "Write trajectories (CSV) of the first K runs");
     sub->add_flag("--quiet,-q", args->quiet, "No progress on stderr");
+    sub->add_option("--domain-base", args->domain_base,
+                    "With --bus dds: runs claim free DDS domains from this one up (100 of them, at most 232), "
+                    "host-wide; give each host of a multi-host set-up its own base")
+        ->check(CLI::Range(0u, 232u));
     std::vector<std::string> names;
     for (const auto& b : buses) names.push_back(b.first);
     args->bus = names.front();
@@ -141,7 +147,7 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
         ->check(CLI::IsMember(names));
     return [args, buses, after_batch] {
       for (const auto& b : buses)
-        if (b.first == args->bus) return run_command(*args, b.second(args->scenario), after_batch);
+        if (b.first == args->bus) return run_command(*args, b.second, after_batch);
       return 2;
     };
   });

@@ -2,6 +2,7 @@
 // `plume run`, `plume validate` and `plume merge`.
 
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -11,9 +12,15 @@
 
 namespace plume::scenarios {
 
+// What `plume run` tells a bus about the batch before its first run.
+struct BusRunSetup {
+  std::filesystem::path results_dir;  // holds scenario.json (what the runs load) and tmp/ (their scratch)
+  std::uint32_t domain_base = 100;    // --domain-base: the first DDS domain a run may claim
+};
+
 // How `plume run --bus NAME` executes one run of a batch: the factory gets
-// the scenario file's path and returns the run function.
-using RunFunctionFactory = std::function<RunFunction(const std::string& scenario_path)>;
+// the batch's setup and returns the run function.
+using RunFunctionFactory = std::function<RunFunction(const BusRunSetup& setup)>;
 using BusChoices = std::vector<std::pair<std::string, RunFunctionFactory>>;
 
 // Adds run, validate and merge to the plume host (components/cli). Call once
@@ -23,7 +30,7 @@ using BusChoices = std::vector<std::pair<std::string, RunFunctionFactory>>;
 // `after_batch(dir)` runs once a batch or a merge has written its folder (the
 // host passes the HTML report writer).
 using AfterBatch = std::function<void(const std::filesystem::path& results_dir)>;
-void register_subcommands(BusChoices buses = {{"cores", [](const std::string&) { return RunFunction(run_single); }}},
+void register_subcommands(BusChoices buses = {{"cores", [](const BusRunSetup&) { return RunFunction(run_single); }}},
                           AfterBatch after_batch = {});
 
 }  // namespace plume::scenarios

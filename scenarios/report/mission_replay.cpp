@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "scenarios/report/trace_reader.h"
+#include "scenarios/results_files.h"
 #include "scenarios/single_run.h"
 
 namespace plume::scenarios::report {
@@ -93,7 +94,7 @@ Mission replay_mission(const ResultsFolder& folder, std::uint32_t run_index) {
   const auto score = std::find_if(folder.scores.begin(), folder.scores.end(),
                                   [&](const Score& s) { return s.run == run_index; });
   if (score == folder.scores.end()) {
-    throw std::runtime_error((folder.dir / "runs.jsonl").string() + ": no run " + std::to_string(run_index));
+    throw std::runtime_error((folder.dir / results_files::kRuns).string() + ": no run " + std::to_string(run_index));
   }
   const Scenario& scenario = folder.scenario;
   Mission m;

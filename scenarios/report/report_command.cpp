@@ -4,11 +4,15 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <stdexcept>
 #include <memory>
 #include <string>
 
 #include "components/cli/subcommand_registry.h"
+#include "scenarios/folder_lock.h"
 #include "scenarios/report/report.h"
+#include "scenarios/results_files.h"
 
 namespace plume::scenarios::report {
 
@@ -18,8 +22,10 @@ constexpr int kExitUsage = 2;
 
 int report_command(const std::string& dir) {
   try {
+    if (!std::filesystem::is_directory(dir)) throw std::runtime_error(dir + ": no such results folder");
+    const FolderLock lock(dir, "plume report");  // not while a batch or a merge writes the folder
     write_report(dir);
-    std::printf("report: %s\n", (std::filesystem::path(dir) / "report.html").string().c_str());
+    std::printf("report: %s\n", (std::filesystem::path(dir) / results_files::kReport).string().c_str());
     return 0;
   } catch (const std::exception& e) {
     // Every failure here is a folder the user named that is not a complete

@@ -20,6 +20,8 @@
 #include "scenarios/report/svg_writer.h"
 #include "scenarios/report/table_section.h"
 #include "scenarios/paper_table1.h"
+#include "scenarios/durable_write.h"
+#include "scenarios/results_files.h"
 #include "scenarios/results_summary.h"
 
 namespace plume::scenarios::report {
@@ -185,7 +187,7 @@ std::string report_html(const std::filesystem::path& results_dir) {
 
 void write_report(const std::filesystem::path& results_dir) {
   const std::string html = report_html(results_dir);
-  write_text_file_atomically(results_dir / "report.html", html);
+  write_text_file_atomically(results_dir / results_files::kReport, html);
 }
 
 }  // namespace plume::scenarios::report

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scenarios/results_files.h"
 #include "scenarios/results_runs.h"
 #include "scenarios/scenario_loader.h"
 
@@ -96,7 +97,7 @@ ResultsFolder load_results_folder(const fs::path& dir) {
   ResultsFolder f;
   f.dir = dir;
 
-  const fs::path scenario_path = dir / "scenario.json";
+  const fs::path scenario_path = dir / results_files::kScenario;
   if (!fs::exists(scenario_path)) fail(scenario_path, "missing (is this a results folder of plume run?)");
   try {
     f.scenario = load_scenario_file(scenario_path);
@@ -106,15 +107,15 @@ ResultsFolder load_results_folder(const fs::path& dir) {
     throw std::runtime_error(all);
   }
 
-  const fs::path runs_path = dir / "runs.jsonl";
+  const fs::path runs_path = dir / results_files::kRuns;
   if (!fs::exists(runs_path)) fail(runs_path, "missing (is this a results folder of plume run?)");
   f.scores = read_runs_jsonl(runs_path).scores;  // names file:line on a bad line
   if (f.scores.empty()) fail(runs_path, "holds no runs");
 
-  const fs::path summary_path = dir / "summary.json";
+  const fs::path summary_path = dir / results_files::kSummary;
   read_summary_json(read_json(summary_path), summary_path.string(), f);
 
-  const fs::path trace_dir = dir / "trace";
+  const fs::path trace_dir = dir / results_files::kTraceDir;
   if (fs::is_directory(trace_dir)) {
     for (const fs::directory_entry& e : fs::directory_iterator(trace_dir)) {
       TraceFile t;

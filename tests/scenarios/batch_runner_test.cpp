@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "scenarios/results_runs.h"
+#include "scenarios/scenario_digest.h"
 #include "scenarios/scenario_loader.h"
 #include "test_paths.h"
 
@@ -107,7 +108,8 @@ TEST(BatchRunner, ResumeAfterAnInterruptionLosesAndDuplicatesNothing) {
     const RunResult r23 = fake_run(s, 23, run_seed_for(s, 23), {});
     const auto lines = score_run(scoring_params(s), r23);
     std::ofstream out(dir / "resumed" / "runs.jsonl", std::ios::app | std::ios::binary);
-    out << score_to_json_line(lines[0]) << "\n" << score_to_json_line(lines[1]).substr(0, 30);
+    const LineIdentity id{scenario_digest(s), s.master_seed};
+    out << score_to_json_line(lines[0], id) << "\n" << score_to_json_line(lines[1], id).substr(0, 30);
   }
 
   const BatchResult r = run_batch(s, options(dir / "resumed", 2), fake_run);

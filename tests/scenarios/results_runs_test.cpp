@@ -30,6 +30,8 @@ Score make(std::uint32_t run, Outcome outcome) {
   return s;
 }
 
+const LineIdentity kIdentity{"00112233445566ff", 7};
+
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -38,18 +40,20 @@ std::string slurp(const std::filesystem::path& p) {
 TEST(RunsJsonl, LineRoundTripsExactlyWithNullsForAbsentFields) {
   for (Outcome o : {Outcome::kSuccess, Outcome::kOverTime}) {
     const Score s = make(4, o);
-    const std::string line = score_to_json_line(s);
+    const std::string line = score_to_json_line(s, kIdentity);
     EXPECT_EQ(score_from_json_line(line), s) << line;
     EXPECT_EQ(line.find('\n'), std::string::npos);
   }
-  EXPECT_NE(score_to_json_line(make(1, Outcome::kOverTime)).find("\"x_m\":null"), std::string::npos);
-  EXPECT_EQ(score_to_json_line(make(1, Outcome::kSuccess)).rfind("{\"run\":1,\"seed\":18364758544493064720,", 0), 0u);
+  EXPECT_NE(score_to_json_line(make(1, Outcome::kOverTime), kIdentity).find("\"x_m\":null"), std::string::npos);
+  EXPECT_EQ(score_to_json_line(make(1, Outcome::kSuccess), kIdentity)
+                .rfind("{\"scenario_digest\":\"00112233445566ff\",\"master_seed\":7,\"run\":1,\"seed\":18364758544493064720,", 0),
+            0u);
 }
 
 TEST(RunsJsonl, WriterPutsRunsInSequenceOrderWhateverOrderTheyFinish) {
   const auto dir = testing::scratch_dir();
   {
-    OrderedRunsWriter w(dir / "runs.jsonl");
+    OrderedRunsWriter w(dir / "runs.jsonl", kIdentity);
     w.submit(2, {make(2, Outcome::kSuccess)});
     w.submit(1, {make(1, Outcome::kSuccess), make(1, Outcome::kOverTime)});
     EXPECT_EQ(w.written(), 0u);
@@ -70,11 +74,11 @@ TEST(RunsJsonl, WriterPutsRunsInSequenceOrderWhateverOrderTheyFinish) {
 TEST(RunsJsonl, ConcurrentSubmissionsGiveTheSameFileAsSequential) {
   const auto dir = testing::scratch_dir();
   {
-    OrderedRunsWriter seq(dir / "a.jsonl");
+    OrderedRunsWriter seq(dir / "a.jsonl", kIdentity);
     for (std::uint32_t i = 0; i < 200; ++i) seq.submit(i, {make(i, Outcome::kSuccess)});
   }
   {
-    OrderedRunsWriter par(dir / "b.jsonl");
+    OrderedRunsWriter par(dir / "b.jsonl", kIdentity);
     std::vector<std::thread> threads;
     for (std::uint32_t t = 0; t < 4; ++t) {
       threads.emplace_back([&par, t] {
@@ -88,8 +92,8 @@ TEST(RunsJsonl, ConcurrentSubmissionsGiveTheSameFileAsSequential) {
 
 TEST(RunsJsonl, ReaderToleratesATruncatedLastLineOnly) {
   const auto dir = testing::scratch_dir();
-  const std::string good = score_to_json_line(make(0, Outcome::kSuccess)) + "\n";
-  const std::string cut = score_to_json_line(make(1, Outcome::kSuccess)).substr(0, 40);
+  const std::string good = score_to_json_line(make(0, Outcome::kSuccess), kIdentity) + "\n";
+  const std::string cut = score_to_json_line(make(1, Outcome::kSuccess), kIdentity).substr(0, 80);
   {
     std::ofstream(dir / "runs.jsonl", std::ios::binary) << good << cut;
   }

@@ -1,0 +1,15 @@
+#pragma once
+// A short name for "the same scenario": 16 hex digits of FNV-1a (64 bit) over
+// the resolved scenario's JSON without `runs` (a batch may be extended) and
+// without `master_seed` (every runs.jsonl line carries that itself). It
+// guards results against mixing by mistake; it is no defence against forgery.
+
+#include <string>
+
+#include "scenarios/scenario.h"
+
+namespace plume::scenarios {
+
+std::string scenario_digest(const Scenario& scenario);
+
+}  // namespace plume::scenarios
