@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "scenarios/durable_write.h"
+#include "scenarios/json_depth.h"
 #include "scenarios/results_files.h"
 #include "scenarios/results_runs.h"
 #include "scenarios/results_table.h"
@@ -28,10 +29,15 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json read_json_file(const fs::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw BatchError("cannot read " + path.string());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (json_nesting_depth(text).over_limit) {
+    throw BatchError(path.string() + ": nested deeper than " + std::to_string(kMaxScenarioNestingDepth) +
+                     " levels: not a file plume writes");
+  }
   try {
-    return json::parse(in);
+    return json::parse(text);
   } catch (const json::exception& e) {
     throw BatchError(path.string() + ": " + e.what());
   }
@@ -55,8 +61,7 @@ void check_folder_is_this_batch(const fs::path& dir, const Scenario& scenario, c
   const fs::path batch_path = dir / results_files::kBatch;
   if (!fs::exists(scenario_path)) {
     if (is_fresh_results_folder(dir)) return;
-    throw BatchError(dir.string() + " is not empty and holds no " + results_files::kScenario +
-                     ": it is not a results folder of plume run (or has lost its scenario); choose another --out");
+    throw not_a_results_folder(dir, "--out");
   }
   const Scenario earlier = load_scenario_file(scenario_path);
   if (identity_of(earlier) != identity_of(scenario)) {

@@ -27,7 +27,18 @@ std::string holder_of(int fd) {
 
 }  // namespace
 
+BatchError not_a_results_folder(const fs::path& dir, const std::string& command) {
+  return BatchError(dir.string() + " is not empty and holds no " + results_files::kScenario +
+                    ": it is not a results folder of plume (or has lost its scenario); choose another folder for " +
+                    command);
+}
+
 FolderLock::FolderLock(const fs::path& dir, const std::string& command) : dir_(dir) {
+  // Leave no lock file in a folder that is someone else's.
+  if (!fs::exists(dir / results_files::kLock) && !fs::exists(dir / results_files::kScenario) &&
+      !is_fresh_results_folder(dir)) {
+    throw not_a_results_folder(dir, command);
+  }
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw BatchError("cannot create the results folder " + dir.string() + ": " + ec.message());

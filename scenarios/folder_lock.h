@@ -7,12 +7,16 @@
 #include <filesystem>
 #include <string>
 
+#include "scenarios/batch_error.h"
+
 namespace plume::scenarios {
 
 class FolderLock {
  public:
   // Locks `dir` (creating it) for `command` ("plume run", ...). Throws
-  // BatchError naming the holder's pid when another process holds it.
+  // BatchError naming the holder's pid when another process holds it, and
+  // before creating anything in a non-empty folder that is not a results
+  // folder.
   FolderLock(const std::filesystem::path& dir, const std::string& command);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;
@@ -29,5 +33,8 @@ class FolderLock {
 // its scenario.json (the lock file, the scratch folder, batch.json, a
 // temporary file of an interrupted atomic write).
 bool is_fresh_results_folder(const std::filesystem::path& dir);
+
+// "DIR is not empty and holds no scenario.json: ... choose another folder for COMMAND".
+BatchError not_a_results_folder(const std::filesystem::path& dir, const std::string& command);
 
 }  // namespace plume::scenarios

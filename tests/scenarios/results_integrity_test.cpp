@@ -236,6 +236,7 @@ TEST(ResultsIntegrity, MergeNeverOverwritesAnotherBatch) {
   std::ofstream(other / "thesis.tex") << "\\documentclass{article}";
   EXPECT_EQ(plume("merge" + shards + " --out " + other.string(), f.dir).status, 2);
   EXPECT_FALSE(fs::exists(other / rf::kRuns));
+  EXPECT_FALSE(fs::exists(other / rf::kLock)) << "a lock file left in someone else's folder";
 
   // The same merge again is the same batch: allowed, and it changes nothing.
   const fs::path m = f.dir / "M";
@@ -262,6 +263,7 @@ TEST(ResultsIntegrity, AFolderWithoutItsScenarioOrWithForeignLinesIsNeverAdopted
   EXPECT_EQ(res.status, 2);
   EXPECT_NE(res.err.find("holds no scenario.json"), std::string::npos) << res.err;
   EXPECT_EQ(slurp_file(x / rf::kRuns), k_runs);
+  EXPECT_FALSE(fs::exists(x / rf::kScenario));
 
   // k's lines under a's scenario.json: the first line names the mismatch.
   const fs::path y = f.dir / "Y";
