@@ -21,6 +21,9 @@
 #include "scenarios/scoring.h"
 #include "tests/bus_run/expect_same_run.h"
 #include "tests/components/child_process.h"
+#include "components/dds/dds_bus.h"
+#include "components/topics.h"
+#include "plume_msgs/msg/RunStatus.h"
 
 namespace plume::scenarios {
 namespace {
@@ -82,8 +85,25 @@ TEST(ProcessRun, ThreeVehiclesAcrossProcessesEqualInProcessBus) {
   expect_equal_runs(write_scenario("proc3", vehicles, 150.0), 52);
 }
 
-std::vector<std::string> command(const std::string& path, const char* what, std::uint32_t domain) {
-  return {PLUME_EXE, what, path, "--domain", std::to_string(domain), "--silence-timeout", "2"};
+std::vector<std::string> command(const std::string& path, const char* what, std::uint32_t domain,
+                                 const char* silence_timeout_s = "2") {
+  return {PLUME_EXE, what, path, "--domain", std::to_string(domain), "--silence-timeout", silence_timeout_s};
+}
+
+// Waits, as a silent listener on the run's domain, until the world reports the
+// lock-step mission under way. A fixed sleep is not enough: on a loaded
+// machine discovery and the spin-up can take longer than any sleep we guess.
+bool wait_until_running(std::uint32_t domain, std::chrono::seconds limit) {
+  components::DdsBusOptions options;
+  options.domain_id = domain;
+  components::DdsBus bus(options);
+  bool running = false;
+  auto status_in = bus.subscribe(components::topics::kRunStatus, [&](const plume_msgs::msg::RunStatus& s) {
+    if (s.phase() == plume_msgs::msg::RunStatus_Constants::PHASE_RUNNING) running = true;
+  });
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (!running && std::chrono::steady_clock::now() < until) bus.spin_once(std::chrono::milliseconds(20));
+  return running;
 }
 
 TEST(ProcessRun, KilledVehicleIsLostTheRunCompletesAndTheNextRunWorks) {
@@ -92,17 +112,18 @@ TEST(ProcessRun, KilledVehicleIsLostTheRunCompletesAndTheNextRunWorks) {
   const std::uint32_t domain = components::testing::test_domain_id(53);
   const fs::path result = fs::temp_directory_path() / ("plume-kill-" + std::to_string(getpid()) + ".json");
 
-  auto score = command(path, "score", domain);
+  // Generous timeouts: only auv2's death may drop anyone, however loaded the machine.
+  auto score = command(path, "score", domain, "10");
   score.insert(score.end(), {"--result", result.string()});
-  auto world = command(path, "world", domain);
-  world.insert(world.end(), {"--answer-timeout", "0.5"});
-  auto v1 = command(path, "vehicle", domain);
+  auto world = command(path, "world", domain, "10");
+  world.insert(world.end(), {"--answer-timeout", "2"});
+  auto v1 = command(path, "vehicle", domain, "10");
   v1.insert(v1.end(), {"--id", "auv1"});
-  auto v2 = command(path, "vehicle", domain);
+  auto v2 = command(path, "vehicle", domain, "10");
   v2.insert(v2.end(), {"--id", "auv2"});
 
   ChildProcess scorer(score), w(world), a1(v1), a2(v2);
-  std::this_thread::sleep_for(800ms);  // the run is under way (it takes a few seconds)
+  ASSERT_TRUE(wait_until_running(domain, 60s)) << "the run never started";
   ASSERT_EQ(a2.poll(), -1) << "auv2 ended before it could be killed";
   a2.kill_hard();
 
@@ -141,7 +162,7 @@ TEST(ProcessRun, WhenTheWorldDiesTheOthersLeaveWithStatus3) {
   auto v1 = command(path, "vehicle", domain);
   v1.insert(v1.end(), {"--id", "auv1"});
   ChildProcess scorer(score), w(command(path, "world", domain)), a1(v1);
-  std::this_thread::sleep_for(800ms);
+  ASSERT_TRUE(wait_until_running(domain, 60s)) << "the run never started";
   ASSERT_EQ(w.poll(), -1);
   w.kill_hard();
   // Both notice the silence (2 s) and leave; the bound only keeps a hang from stalling the suite.
