@@ -13,6 +13,7 @@ add_custom_command(
   COMMENT "Embedding the scenario schema")
 
 add_library(plume_scenarios STATIC
+  score.cpp
   scoring.cpp
   swarm_scoring.cpp
   scenario.cpp

@@ -6,35 +6,11 @@
 
 namespace plume::scenarios {
 
-std::string_view to_string(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kSuccess: return "success";
-    case Outcome::kSpurious: return "spurious";
-    case Outcome::kOverTime: return "over_time";
-    case Outcome::kLost: return "lost";
-  }
-  return "unknown";
-}
-
-std::optional<Outcome> outcome_from_string(std::string_view text) {
-  for (Outcome o : {Outcome::kSuccess, Outcome::kSpurious, Outcome::kOverTime, Outcome::kLost}) {
-    if (to_string(o) == text) return o;
-  }
-  return std::nullopt;
-}
-
 ErrorBin error_bin(double error_m) {
   if (error_m <= kBin2m) return ErrorBin::kWithin2m;
   if (error_m <= kBin5m) return ErrorBin::kWithin2To5m;
   if (error_m <= kBin10m) return ErrorBin::kWithin5To10m;
   return ErrorBin::kBeyond10m;
-}
-
-bool Score::operator==(const Score& o) const {
-  return run == o.run && seed == o.seed && vehicle == o.vehicle && declarator == o.declarator &&
-         outcome == o.outcome && x_m == o.x_m && y_m == o.y_m && t_s == o.t_s &&
-         error_m == o.error_m && dx_m == o.dx_m && dy_m == o.dy_m && t_d_s == o.t_d_s &&
-         lcdps == o.lcdps;
 }
 
 Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint64_t seed,

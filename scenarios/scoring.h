@@ -18,14 +18,10 @@
 #include <vector>
 
 #include "scenarios/run_result.h"
+#include "scenarios/score.h"
 #include "scenarios/swarm_scoring.h"
 
 namespace plume::scenarios {
-
-enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost };
-
-std::string_view to_string(Outcome outcome);
-std::optional<Outcome> outcome_from_string(std::string_view text);
 
 enum class ErrorBin : std::uint8_t { kWithin2m, kWithin2To5m, kWithin5To10m, kBeyond10m };
 
@@ -76,22 +72,6 @@ struct DeclaratorInput {
   std::optional<double> first_near_source_t_s;        // ProximityTracker::first_t_s()
   std::uint32_t lcdps_at_end = 0;                     // LCDPs recorded by the end of the mission
   bool lost = false;                                  // dropped by the world
-};
-
-// One line of runs.jsonl: a (run, vehicle, declarator) outcome.
-struct Score {
-  std::uint32_t run = 0;
-  std::uint64_t seed = 0;
-  std::string vehicle;
-  std::string declarator;
-  Outcome outcome = Outcome::kOverTime;
-  std::optional<double> x_m, y_m, t_s;  // the declaration (absent if none)
-  std::optional<double> error_m;        // |declared − source|
-  std::optional<double> dx_m, dy_m;     // declared − source in the mean-flow frame
-  std::optional<double> t_d_s;          // T_D = t_s − first time within 10 m
-  std::uint32_t lcdps = 0;              // LCDPs recorded by the declaration (or the end)
-
-  bool operator==(const Score& other) const;
 };
 
 Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint64_t seed,

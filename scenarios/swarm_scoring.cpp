@@ -5,8 +5,6 @@
 #include <cassert>
 #include <cmath>
 
-#include "scenarios/scoring.h"
-
 namespace plume::scenarios {
 
 namespace {

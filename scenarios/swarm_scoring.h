@@ -21,9 +21,9 @@
 #include <utility>
 #include <vector>
 
-namespace plume::scenarios {
+#include "scenarios/score.h"
 
-struct Score;
+namespace plume::scenarios {
 
 // Weiszfeld's iteration: deterministic start (the centroid), stop when a step
 // moves less than the tolerance or after the iteration cap.

@@ -10,13 +10,9 @@
 #include <string>
 
 #include "components/bus.h"
+#include "components/dds/dds_transport.h"
 
 namespace plume::components {
-
-enum class DdsTransport {
-  kSharedMemory,  // profile plume_shm: all participants on one host (default)
-  kUdp,           // profile plume_udp: participants on several hosts
-};
 
 struct DdsBusOptions {
   std::uint32_t domain_id = 0;

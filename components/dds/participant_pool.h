@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "components/dds/dds_bus.h"
+#include "components/dds/dds_transport.h"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;

@@ -1,0 +1,12 @@
+#pragma once
+// Which Fast DDS transport profile a participant uses; shared by the bus and
+// the participant pool (neither includes the other's header for it).
+
+namespace plume::components {
+
+enum class DdsTransport {
+  kSharedMemory,  // profile plume_shm: all participants on one host (default)
+  kUdp,           // profile plume_udp: participants on several hosts
+};
+
+}  // namespace plume::components

@@ -1,0 +1,35 @@
+#pragma once
+// What the scorer says about one (run, vehicle, declarator): its outcome and,
+// for a declaration, where and when — one line of runs.jsonl. The per-
+// declarator summaries (scoring.h) and the swarm's (swarm_scoring.h) are both
+// computed from these records alone.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace plume::scenarios {
+
+enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost };
+
+std::string_view to_string(Outcome outcome);
+std::optional<Outcome> outcome_from_string(std::string_view text);
+
+// One line of runs.jsonl: a (run, vehicle, declarator) outcome.
+struct Score {
+  std::uint32_t run = 0;
+  std::uint64_t seed = 0;
+  std::string vehicle;
+  std::string declarator;
+  Outcome outcome = Outcome::kOverTime;
+  std::optional<double> x_m, y_m, t_s;  // the declaration (absent if none)
+  std::optional<double> error_m;        // |declared − source|
+  std::optional<double> dx_m, dy_m;     // declared − source in the mean-flow frame
+  std::optional<double> t_d_s;          // T_D = t_s − first time within 10 m
+  std::uint32_t lcdps = 0;              // LCDPs recorded by the declaration (or the end)
+
+  bool operator==(const Score& other) const;
+};
+
+}  // namespace plume::scenarios
