@@ -3,7 +3,8 @@ project(plume_swarm VERSION 0.1.0 LANGUAGES CXX)
 
 # One build for the whole project: the wire contract (idl/), the component
 # framework (components/), the pure cores and their components (world/,
-# vehicles/), the scenario runner and scorer (scenarios/), tests and benchmarks.
+# vehicles/), the scenario runner and scorer (scenarios/), the `plume` host on
+# top of them all (scenarios/app/), tests and benchmarks.
 
 option(PLUME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLUME_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -52,16 +53,9 @@ add_subdirectory(world)
 add_subdirectory(vehicles)
 add_subdirectory(scenarios)
 add_subdirectory(scenarios/bus_run)
-if(EXISTS ${PROJECT_SOURCE_DIR}/scenarios/report/CMakeLists.txt)
-  add_subdirectory(scenarios/report)
-endif()
-
-# The `plume` host (components/cli) links every area's subcommands.
-foreach(area plume_scenarios plume_bus_run plume_report plume_world_service plume_vehicle_component)
-  if(TARGET ${area})
-    target_link_libraries(plume PRIVATE ${area})
-  endif()
-endforeach()
+add_subdirectory(scenarios/report)
+# The `plume` host, the composition root: above every area, linked to each.
+add_subdirectory(scenarios/app)
 
 if(PLUME_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,5 @@
 # Google Benchmark programs, one per area; see README "Measured".
+# A missing folder is a configure error.
 foreach(area components world vehicles scenarios bus_run)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()

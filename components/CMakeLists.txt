@@ -1,5 +1,6 @@
 # The component framework: ports, the in-process and Fast DDS buses, the
-# lock-step helpers, QoS profiles, and the `plume` command host.
+# lock-step helpers, QoS profiles, and the subcommand registry that the
+# `plume` host (scenarios/app/) fills. It knows no area.
 
 # The JSON form of a 2-vector shared by every folder's JSON edge; Eigen and
 # nlohmann-json only, no DDS.
@@ -28,6 +29,3 @@ add_library(plume_components STATIC
 )
 target_include_directories(plume_components PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(plume_components PUBLIC plume_root_include plume_msgs Threads::Threads PRIVATE plume_warnings)
-
-add_executable(plume cli/main.cpp)
-target_link_libraries(plume PRIVATE plume_components CLI11::CLI11 plume_warnings)

@@ -1,6 +1,6 @@
 # Scenarios: schema, loader, single run, batch runner, scorer, results files
-# and the run/validate/merge subcommands. One static library; the lead's
-# `plume` host calls plume::scenarios::register_subcommands().
+# and the run/validate/merge subcommands. One static library; the `plume`
+# host (app/) calls plume::scenarios::register_subcommands().
 
 # The schema is embedded so `plume` validates scenarios wherever it runs.
 set(schema_json ${CMAKE_CURRENT_SOURCE_DIR}/scenario.schema.json)

@@ -1,7 +1,10 @@
 # One test folder per source folder; each registers its GoogleTest programs
 # with CTest (gtest_discover_tests).
+# A missing folder is a configure error.
 foreach(area components world vehicles scenarios bus_run report)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()
+
+# No file includes what its folder may not depend on (README "Layout").
+add_test(NAME IncludeRules
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules.cmake)

@@ -22,6 +22,4 @@ target_link_libraries(plume_vehicles_config
   PUBLIC plume_vehicles_core plume_vector2_json
   PRIVATE plume_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/component/CMakeLists.txt)
-  add_subdirectory(component)
-endif()
+add_subdirectory(component)

@@ -16,6 +16,4 @@ target_link_libraries(plume_world_core PUBLIC Eigen3::Eigen plume_root_include P
 add_library(plume_world_config INTERFACE)
 target_link_libraries(plume_world_config INTERFACE plume_world_core plume_vector2_json)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
-  add_subdirectory(service)
-endif()
+add_subdirectory(service)

@@ -1,3 +1,5 @@
+# The round-trip benchmark drives the test suite's lock-step peer, so it is
+# built only with PLUME_BUILD_TESTS.
 if(TARGET lockstep_peer)
   add_executable(bench_components lockstep_round_bench.cpp)
   target_link_libraries(bench_components PRIVATE plume_components_testing benchmark::benchmark plume_warnings)

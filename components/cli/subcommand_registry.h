@@ -1,6 +1,7 @@
 #pragma once
-// Subcommands of the `plume` host. Each area (world, vehicles, scenarios)
-// registers its subcommands here; main() only builds the CLI and dispatches.
+// Subcommands of the `plume` host. The mechanism only: it knows no area.
+// Each area registers its subcommands here; the host's main() only builds
+// the command line and dispatches.
 
 #include <functional>
 #include <string>
@@ -24,7 +25,8 @@ struct SubcommandEntry {
 // The list of subcommands, in --help order. Filled by register_subcommand().
 std::vector<SubcommandEntry>& subcommand_registry();
 
-// Called from each area's registration function (see main.cpp).
+// Called from each area's registration function; the plume host
+// (scenarios/app/main.cpp) calls those.
 void register_subcommand(std::string name, SubcommandFactory factory);
 
 }  // namespace plume::cli

@@ -174,7 +174,7 @@ int score_command(const CommonArgs& a, const std::string& result_path, bool trac
 
 }  // namespace
 
-void register_process_subcommands() {
+void register_world_subcommand() {
   cli::register_subcommand("world", [](CLI::App& app) -> std::function<int()> {
     auto a = std::make_shared<CommonArgs>();
     auto observers = std::make_shared<std::size_t>(1);
@@ -196,6 +196,9 @@ void register_process_subcommands() {
       });
     };
   });
+}
+
+void register_vehicle_subcommand() {
   cli::register_subcommand("vehicle", [](CLI::App& app) -> std::function<int()> {
     auto a = std::make_shared<CommonArgs>();
     auto id = std::make_shared<std::string>();
@@ -204,6 +207,9 @@ void register_process_subcommands() {
     sub->add_option("--id", *id, "The vehicle's id in the scenario's /vehicles")->required();
     return [a, id] { return run_reporting_errors([&] { return vehicle_command(*a, *id); }); };
   });
+}
+
+void register_score_subcommand() {
   cli::register_subcommand("score", [](CLI::App& app) -> std::function<int()> {
     auto a = std::make_shared<CommonArgs>();
     auto result = std::make_shared<std::string>();

@@ -8,6 +8,9 @@
 
 namespace plume::scenarios {
 
-void register_process_subcommands();
+// Each adds one subcommand to the plume host (scenarios/app).
+void register_world_subcommand();
+void register_vehicle_subcommand();
+void register_score_subcommand();
 
 }  // namespace plume::scenarios

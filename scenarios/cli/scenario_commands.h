@@ -16,7 +16,7 @@ namespace plume::scenarios {
 using RunFunctionFactory = std::function<RunFunction(const std::string& scenario_path)>;
 using BusChoices = std::vector<std::pair<std::string, RunFunctionFactory>>;
 
-// Adds run, validate and merge to the plume host (components/cli). Call once
+// Adds run, validate and merge to the plume host (scenarios/app). Call once
 // from main() before the command line is parsed. The first bus is the
 // default; the host passes the in-process component bus and the
 // process-per-component Fast DDS deployment (scenarios/bus_run/).

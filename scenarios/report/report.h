@@ -16,7 +16,7 @@ void write_report(const std::filesystem::path& results_dir);
 // The page write_report() writes (for tests).
 std::string report_html(const std::filesystem::path& results_dir);
 
-// Adds `plume report DIR` to the plume host (components/cli): exit 0 with
+// Adds `plume report DIR` to the plume host (scenarios/app): exit 0 with
 // the page's path, 2 with a message on a bad folder.
 void register_subcommands();
 

@@ -1,0 +1,78 @@
+// The `plume` command: the composition root. It sits above every area and is
+// the one place that knows them all; each area registers its own
+// subcommands (components/cli/subcommand_registry.h) and main() only builds
+// the command line and dispatches. Registration order is --help order.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <functional>
+#include <map>
+
+#include "components/cli/subcommand_registry.h"
+#include "plume_version.h"
+#include "scenarios/bus_run/bus_run.h"
+#include "scenarios/bus_run/process_commands.h"
+#include "scenarios/bus_run/process_run.h"
+#include "scenarios/cli/scenario_commands.h"
+#include "scenarios/report/report.h"
+
+namespace {
+
+namespace ps = plume::scenarios;
+
+// `plume run --bus inprocess` (default): every run's components on an
+// in-process bus; `--bus dds`: every component in its own process over
+// Fast DDS, one domain per concurrent run.
+ps::BusChoices bus_choices() {
+  return {
+      {"inprocess", [](const std::string&) { return ps::RunFunction(ps::run_single_inprocess); }},
+      {"dds",
+       [](const std::string& scenario_path) {
+         ps::ProcessRunOptions o;
+         o.scenario_path = scenario_path;
+         return ps::RunFunction([o](const ps::Scenario& s, std::uint32_t i, std::uint64_t seed,
+                                    const ps::RunOptions& ro) { return ps::run_in_processes(o, s, i, seed, ro); });
+       }},
+  };
+}
+
+// A batch or a merge ends with its HTML report.
+void write_report(const std::filesystem::path& dir) {
+  ps::report::write_report(dir);
+  std::printf("report: %s\n", (dir / "report.html").c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"plume-swarm: multi-vehicle chemical plume tracing studies over DDS"};
+  app.set_version_flag("--version", std::string("plume ") + PLUME_VERSION_STRING);
+  app.require_subcommand(0, 1);
+
+  ps::register_subcommands(bus_choices(), write_report);  // run, validate, merge (scenarios)
+  ps::report::register_subcommands();                     // report (scenarios/report)
+  ps::register_world_subcommand();                        // world: the world service alone
+  ps::register_vehicle_subcommand();                      // vehicle: one vehicle component alone
+  ps::register_score_subcommand();                        // score: the run recorder alone
+
+  std::map<std::string, std::function<int()>> runners;
+  for (auto& entry : plume::cli::subcommand_registry()) {
+    runners[entry.name] = entry.factory(app);
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 uses exit code 0 for --help/--version; usage errors become 2.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  for (auto* sub : app.get_subcommands()) {
+    auto it = runners.find(sub->get_name());
+    if (it != runners.end()) return it->second();
+  }
+  std::fputs(app.help().c_str(), stdout);
+  return 0;
+}
