@@ -205,6 +205,13 @@ Scenario scenario_from_json(json doc, const std::string& source) {
     } catch (const std::invalid_argument& e) {
       errors.push_back(at(source, "/instruments", e.what()));
     }
+    for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+      try {
+        vehicles::validate(s.vehicles[i].agent);
+      } catch (const std::invalid_argument& e) {
+        errors.push_back(at(source, "/vehicles/" + std::to_string(i), e.what()));
+      }
+    }
   }
   if (!errors.empty()) throw ScenarioError(errors);
   return s;

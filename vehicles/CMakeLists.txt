@@ -1,6 +1,7 @@
 # vehicles: the pure vehicle-agent core (Eigen + std only), its JSON config
-# edge, and (when present) the DDS vehicle component on top.
+# edge, and the DDS vehicle component on top (component/).
 add_library(plume_vehicles_core STATIC
+  agent_params.cpp
   remus_dynamics.cpp
   autopilot.cpp
   lcdp_queue.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // Every parameter of one vehicle agent, grouped by the unit that uses it.
-// Defaults, units, bounds and sources: vehicles/README.md.
+// Defaults, units and sources: vehicles/README.md; bounds:
+// scenarios/scenario.schema.json, which validate() follows.
 #include <Eigen/Geometry>
 
 #include "vehicles/autopilot.h"
@@ -40,5 +41,10 @@ struct MissionContext {
   double t_max_s = 1000.0;  // the mission ends at t_start_s + t_max_s (paper: 1000 s)
   Eigen::AlignedBox2d area_m{Eigen::Vector2d(0.0, -50.0), Eigen::Vector2d(100.0, 50.0)};
 };
+
+// Throws std::invalid_argument naming the first parameter out of its bounds
+// (those of scenarios/scenario.schema.json) or speed_command_max_mps above
+// dynamics.speed_max_mps.
+void validate(const AgentParams& params);
 
 }  // namespace plume::vehicles

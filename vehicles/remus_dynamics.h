@@ -17,8 +17,8 @@
 namespace plume::vehicles {
 
 struct RemusParams {
-  double mass_kg = 30.48;                 // m, bounds (0, inf)
-  double izz_kgm2 = 3.45;                 // I_zz, bounds (0, inf)
+  double mass_kg = 30.48;                 // m, bounds (0, 1e5]
+  double izz_kgm2 = 3.45;                 // I_zz, bounds (0, 1e5]
   double x_udot_kg = -0.93;               // X_u̇ (added mass)
   double x_uu_kgpm = -1.62;               // X_u|u| (axial drag), < 0
   double y_vdot_kg = -35.5;               // Y_v̇

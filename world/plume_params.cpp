@@ -18,6 +18,9 @@ bool in_open_low(double v, double lo, double hi) { return std::isfinite(v) && v 
 
 void validate(const PlumeParams& p) {
   const Area& a = p.area;
+  for (double v : {a.x_min_m, a.x_max_m, a.y_min_m, a.y_max_m}) {
+    require(in(v, -1e5, 1e5), "area.x_min_m/x_max_m/y_min_m/y_max_m", "in [-1e5, 1e5] m");
+  }
   require(std::isfinite(a.x_min_m) && std::isfinite(a.x_max_m) && a.x_min_m < a.x_max_m, "area.x_min_m/x_max_m",
           "finite with x_min_m < x_max_m");
   require(std::isfinite(a.y_min_m) && std::isfinite(a.y_max_m) && a.y_min_m < a.y_max_m, "area.y_min_m/y_max_m",

@@ -76,6 +76,10 @@ struct InstrumentParams {
 };
 
 // Throws std::invalid_argument naming the first parameter outside its bounds.
+// The bounds are those of scenarios/scenario.schema.json, their authority
+// (tests/scenarios/schema_bounds_test.cpp holds the two equal), plus what a
+// schema cannot say: x_min_m < x_max_m, y_min_m < y_max_m, the source inside
+// the area, |flow.mean_mps| <= 10 m/s.
 void validate(const PlumeParams& params);
 void validate(const InstrumentParams& params);
 
