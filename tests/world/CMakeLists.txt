@@ -6,6 +6,7 @@ add_executable(world_tests
   plume_model_test.cpp
   instrument_test.cpp
   world_config_test.cpp
+  stride_test.cpp
   allocation_test.cpp
 )
 target_link_libraries(world_tests PRIVATE plume_world_core plume_world_config GTest::gtest_main plume_warnings)

@@ -5,8 +5,13 @@
 
 #include "components/topics.h"
 #include "world/random.h"
+#include "world/stride.h"
 
 namespace plume::world {
+
+// The bounds of PlumeSnapshot.idl's sequences (filaments; flow grid nodes).
+constexpr std::size_t kSnapshotMaxFilaments = 8192;
+constexpr std::size_t kSnapshotMaxGridValues = 4096;
 
 namespace msg = plume_msgs::msg;
 namespace topics = components::topics;
@@ -263,22 +268,25 @@ void WorldService::publish_snapshot() {
   msg::PlumeSnapshot snap;
   snap.run_id(config_.run_id);
   snap.t_s(model_.time_s());
+  // The IDL bounds the sequences; a larger world sends every s-th filament
+  // and every s-th grid node along each axis (world/stride.h, PlumeSnapshot.idl).
   const FilamentView f = model_.filaments();
-  const std::size_t n = std::min<std::size_t>(f.count, 8192);
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::size_t fs = stride_to_fit(f.count, kSnapshotMaxFilaments);
+  for (std::size_t i = 0; i < f.count; i += fs) {
     snap.filament_x_m().push_back(static_cast<float>(f.x_m[i]));
     snap.filament_y_m().push_back(static_cast<float>(f.y_m[i]));
     snap.filament_r_m().push_back(static_cast<float>(std::sqrt(f.r_sq_m2[i])));
   }
   const FlowGridView g = model_.flow_grid();
-  snap.grid_nx(static_cast<std::uint32_t>(g.nx));
-  snap.grid_ny(static_cast<std::uint32_t>(g.ny));
+  const std::size_t gs = grid_stride_to_fit(g.nx, g.ny, kSnapshotMaxGridValues);
+  snap.grid_nx(static_cast<std::uint32_t>(kept_with_stride(g.nx, gs)));
+  snap.grid_ny(static_cast<std::uint32_t>(kept_with_stride(g.ny, gs)));
   snap.grid_x0_m(g.origin_m.x());
   snap.grid_y0_m(g.origin_m.y());
-  snap.grid_dx_m(g.spacing_m.x());
-  snap.grid_dy_m(g.spacing_m.y());
-  for (std::size_t j = 0; j < g.ny; ++j) {
-    for (std::size_t i = 0; i < g.nx; ++i) {
+  snap.grid_dx_m(g.spacing_m.x() * static_cast<double>(gs));
+  snap.grid_dy_m(g.spacing_m.y() * static_cast<double>(gs));
+  for (std::size_t j = 0; j < g.ny; j += gs) {
+    for (std::size_t i = 0; i < g.nx; i += gs) {
       snap.flow_u_mps().push_back(static_cast<float>(g.u(i, j)));
       snap.flow_v_mps().push_back(static_cast<float>(g.v(i, j)));
     }
