@@ -1,6 +1,7 @@
 # vehicles: the pure vehicle-agent core (Eigen + std only), its JSON config
-# edge, and (when present) the DDS vehicle component on top.
+# edge, and the DDS vehicle component on top (component/).
 add_library(plume_vehicles_core STATIC
+  agent_params.cpp
   remus_dynamics.cpp
   autopilot.cpp
   lcdp_queue.cpp
@@ -22,6 +23,4 @@ target_link_libraries(plume_vehicles_config
   PUBLIC plume_vehicles_core plume_vector2_json
   PRIVATE plume_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/component/CMakeLists.txt)
-  add_subdirectory(component)
-endif()
+add_subdirectory(component)
