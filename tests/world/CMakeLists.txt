@@ -10,3 +10,8 @@ add_executable(world_tests
 )
 target_link_libraries(world_tests PRIVATE plume_world_core plume_world_config GTest::gtest_main plume_warnings)
 gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 30)
+
+# The checks on received samples (world/service/sample_checks.h).
+add_executable(sample_checks_tests sample_checks_test.cpp)
+target_link_libraries(sample_checks_tests PRIVATE plume_sample_checks GTest::gtest_main plume_warnings)
+gtest_discover_tests(sample_checks_tests DISCOVERY_TIMEOUT 30)
