@@ -8,6 +8,7 @@ project(plume_swarm VERSION 0.1.0 LANGUAGES CXX)
 option(PLUME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLUME_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PLUME_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +20,13 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+if(PLUME_FUZZ)
+  # Coverage for libFuzzer and ASan + UBSan in every project object; the
+  # harnesses link the fuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(PLUME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -52,12 +60,13 @@ add_subdirectory(world)
 add_subdirectory(vehicles)
 add_subdirectory(scenarios)
 add_subdirectory(scenarios/bus_run)
+add_subdirectory(scenarios/security)
 if(EXISTS ${PROJECT_SOURCE_DIR}/scenarios/report/CMakeLists.txt)
   add_subdirectory(scenarios/report)
 endif()
 
 # The `plume` host (components/cli) links every area's subcommands.
-foreach(area plume_scenarios plume_bus_run plume_report plume_world_service plume_vehicle_component)
+foreach(area plume_scenarios plume_bus_run plume_security plume_report plume_world_service plume_vehicle_component)
   if(TARGET ${area})
     target_link_libraries(plume PRIVATE ${area})
   endif()
@@ -68,6 +77,10 @@ if(PLUME_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(PLUME_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(PLUME_BUILD_BENCH)

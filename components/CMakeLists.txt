@@ -18,11 +18,15 @@ add_library(plume_components STATIC
   message_types.cpp
   dds/dds_bus.cpp
   dds/participant_pool.cpp
+  dds/security_properties.cpp
+  dds/secure_peers.cpp
   cli/subcommand_registry.cpp
   ${profiles_header}
 )
 target_include_directories(plume_components PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(plume_components PUBLIC plume_root_include plume_msgs Threads::Threads PRIVATE plume_warnings)
+find_package(OpenSSL REQUIRED)  # checks credentials before a secure participant is made (dds/security_properties.cpp)
+target_link_libraries(plume_components PUBLIC plume_root_include plume_msgs Threads::Threads
+                      PRIVATE OpenSSL::Crypto plume_warnings)
 
 add_executable(plume cli/main.cpp)
 target_link_libraries(plume PRIVATE plume_components CLI11::CLI11 plume_warnings)

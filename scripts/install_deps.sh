@@ -10,6 +10,8 @@ packages=(
   libcli11-dev libvalijson-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium  # headless browser for the HTML report test (tests/report)
+  libssl-dev  # libcrypto: `plume keys` and the credential checks of DDS Security mode
+  clang libfuzzer-14-dev  # scripts/fuzz.sh: the libFuzzer harnesses of tests/fuzz
 )
 
 missing=()

@@ -14,6 +14,7 @@
 #include "scenarios/bus_run/process_run.h"
 #include "scenarios/cli/scenario_commands.h"
 #include "scenarios/report/report.h"
+#include "scenarios/security/keys_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"plume-swarm: multi-vehicle chemical plume tracing studies over DDS"};
@@ -25,11 +26,18 @@ int main(int argc, char** argv) {
   // Fast DDS, one domain per concurrent run.
   namespace ps = plume::scenarios;
   ps::register_subcommands({
-      {"inprocess", [](const std::string&) { return ps::RunFunction(ps::run_single_inprocess); }},
+      {"inprocess",
+       [](const ps::RunDeployment& d) {
+         if (!d.security_dir.empty()) {
+           throw ps::BatchError("--security applies to --bus dds: the in-process bus has no network to secure");
+         }
+         return ps::RunFunction(ps::run_single_inprocess);
+       }},
       {"dds",
-       [](const std::string& scenario_path) {
+       [](const ps::RunDeployment& d) {
          ps::ProcessRunOptions o;
-         o.scenario_path = scenario_path;
+         o.scenario_path = d.scenario_path;
+         o.security_dir = d.security_dir;
          return ps::RunFunction([o](const ps::Scenario& s, std::uint32_t i, std::uint64_t seed,
                                     const ps::RunOptions& ro) { return ps::run_in_processes(o, s, i, seed, ro); });
        }},
@@ -39,6 +47,7 @@ int main(int argc, char** argv) {
   });
   plume::scenarios::report::register_subcommands();
   plume::scenarios::register_process_subcommands();
+  plume::scenarios::security::register_keys_subcommand();
 
   std::map<std::string, std::function<int()>> runners;
   for (auto& entry : plume::cli::subcommand_registry()) {

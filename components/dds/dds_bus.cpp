@@ -5,9 +5,11 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "components/dds/participant_pool.h"
+#include "components/dds/secure_peers.h"
 
 namespace plume::components {
 
@@ -55,6 +58,7 @@ fdds::Topic& topic_on(fdds::DomainParticipant& participant, const std::string& w
 
 struct DdsBus::Impl {
   fdds::DomainParticipant* participant = nullptr;
+  const dds::SecurePeers* secure_peers = nullptr;  // set under DDS Security: binds samples to senders
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   fdds::WaitSet waitset;
@@ -137,9 +141,16 @@ class DdsReader final : public detail::ReaderImpl {
 }  // namespace
 
 DdsBus::DdsBus(const DdsBusOptions& options) : options_(options), impl_(std::make_shared<Impl>()) {
-  impl_->participant = &dds::participant_for(options.domain_id, options.transport);
-  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  impl_->participant = &dds::participant_for(options.domain_id, options.transport, options.security);
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (options.security.enabled()) {
+    impl_->secure_peers = dynamic_cast<const dds::SecurePeers*>(impl_->participant->get_listener());
+    publisher_qos.partition().push_back(options.security.identity.c_str());
+    subscriber_qos.partition().push_back("*");
+  }
+  impl_->publisher = impl_->participant->create_publisher(publisher_qos);
+  impl_->subscriber = impl_->participant->create_subscriber(subscriber_qos);
   if (!impl_->publisher || !impl_->subscriber) {
     throw std::runtime_error("cannot create DDS publisher/subscriber on domain " +
                              std::to_string(options.domain_id));
@@ -187,7 +198,8 @@ std::size_t DdsBus::spin_once(std::chrono::microseconds max_wait) {
   for (std::size_t i = 0; i < impl.readers.size(); ++i) {
     auto* state = impl.readers[i];
     while (state && state->reader->take_next_sample(state->sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) {
+      if (info.valid_data && (!impl.secure_peers || impl.secure_peers->may_speak(info.sample_identity.writer_guid(),
+                                                                                 *state->ops, state->sample))) {
         state->handler(state->sample);
         ++delivered;
       }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "components/bus.h"
+#include "components/dds/security_properties.h"
 
 namespace plume::components {
 
@@ -22,6 +23,10 @@ struct DdsBusOptions {
   std::uint32_t domain_id = 0;
   DdsTransport transport = DdsTransport::kSharedMemory;
   bool ros2_naming = false;  // prefix topic names with "rt/" as ROS 2 does
+  // DDS Security (off when security.dir is empty). The bus then publishes in
+  // the partition named after its identity, which its permissions require,
+  // and reads every partition.
+  dds::DdsSecurity security;
 };
 
 class DdsBus final : public Bus {

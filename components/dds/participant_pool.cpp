@@ -2,10 +2,14 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/core/status/StatusMask.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <tuple>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -13,6 +17,7 @@
 #include <utility>
 
 #include "components/dds/embedded_profiles.h"
+#include "components/dds/secure_peers.h"
 
 namespace plume::components::dds {
 
@@ -23,6 +28,7 @@ std::mutex& pool_mutex() {
   static std::mutex m;
   return m;
 }
+
 }  // namespace
 
 void load_profiles_once() {
@@ -40,19 +46,38 @@ void load_profiles_once() {
   });
 }
 
-fdds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport transport) {
+fdds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport transport,
+                                         const DdsSecurity& security) {
   load_profiles_once();
   std::lock_guard<std::mutex> lock(pool_mutex());
-  static std::map<std::pair<std::uint32_t, DdsTransport>, fdds::DomainParticipant*> pool;
-  auto& slot = pool[{domain_id, transport}];
+  using Key = std::tuple<std::uint32_t, DdsTransport, std::string, std::string>;
+  static std::map<Key, fdds::DomainParticipant*> pool;
+  auto& slot = pool[Key{domain_id, transport, security.dir, security.identity}];
   if (!slot) {
     const char* profile = transport == DdsTransport::kUdp ? "plume_udp" : "plume_shm";
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    slot = factory->create_participant_with_profile(domain_id, profile);
-    if (!slot) {
-      throw std::runtime_error("cannot create a Fast DDS participant on domain " +
-                               std::to_string(domain_id) + " with profile " + profile);
+    fdds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(std::string("no Fast DDS participant profile ") + profile);
     }
+    fdds::DomainParticipantListener* listener = nullptr;
+    if (security.enabled()) {
+      add_security_properties(security, qos.properties());
+      // Never deleted: the participant lives until the process ends and Fast
+      // DDS's threads may call its listener until then, exit handlers included.
+      listener = new SecurePeers(security.identity);
+    }
+    // Mask none: discovery and authentication callbacks are not masked, and
+    // data-available events must stay with the readers' WaitSet.
+    slot = factory->create_participant(domain_id, qos, listener, fdds::StatusMask::none());
+    if (!slot) {
+      throw std::runtime_error("cannot create a Fast DDS participant on domain " + std::to_string(domain_id) +
+                               " with profile " + profile +
+                               (security.enabled() ? " and the credentials of '" + security.identity + "' in " +
+                                                         security.dir
+                                                   : std::string()));
+    }
+    if (security.enabled()) static_cast<SecurePeers*>(listener)->set_local(slot->guid().guidPrefix);
   }
   return *slot;
 }

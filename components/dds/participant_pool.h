@@ -2,6 +2,9 @@
 // One DomainParticipant per (domain, transport) per process, created on first
 // use and kept for the life of the process: Fast DDS 2.9 never reuses
 // participant ids inside a process, so creating one per run would run out.
+// With DDS Security the identity is part of the key: one participant per
+// (domain, transport, credentials) and a process normally has one identity.
+// A secure participant's listener is a SecurePeers (secure_peers.h).
 
 #include <cstdint>
 
@@ -17,7 +20,9 @@ namespace plume::components::dds {
 // PLUME_DDS_PROFILES if set, else the copy embedded at build time.
 void load_profiles_once();
 
-eprosima::fastdds::dds::DomainParticipant& participant_for(std::uint32_t domain_id,
-                                                           DdsTransport transport);
+// Throws std::runtime_error naming the file and the reason if `security`
+// names credentials that cannot be used (security_properties.h).
+eprosima::fastdds::dds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport transport,
+                                                           const DdsSecurity& security = {});
 
 }  // namespace plume::components::dds

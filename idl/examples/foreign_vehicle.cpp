@@ -8,7 +8,12 @@
 //   * after 40 detections it declares the most up-flow detection point so far
 //     ("upflow_hit") and then drifts home.
 //
-//   foreign_vehicle DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y
+//   foreign_vehicle DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y [SECURITY_DIR]
+//
+// SECURITY_DIR: a credentials folder from `plume keys` that holds an identity
+// for VEHICLE_ID; the vehicle then joins a secure run (DDS Security, the
+// README's "Security"): it sets the built-in plugins' properties and
+// publishes in the partition named after its id, as its permissions require.
 //
 // Exits 0 when the world reports the end of the run (RunStatus phase >= 3).
 
@@ -17,10 +22,12 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -100,7 +107,7 @@ struct Strategy {
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::fprintf(stderr, "usage: %s DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y\n", argv[0]);
+    std::fprintf(stderr, "usage: %s DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y [SECURITY_DIR]\n", argv[0]);
     return 2;
   }
   const auto domain = static_cast<DomainId_t>(std::strtoul(argv[1], nullptr, 10));
@@ -114,10 +121,32 @@ int main(int argc, char** argv) {
   DomainParticipantQos pqos = PARTICIPANT_QOS_DEFAULT;
   pqos.transport().use_builtin_transports = false;
   pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  PublisherQos pub_qos = PUBLISHER_QOS_DEFAULT;
+  SubscriberQos sub_qos = SUBSCRIBER_QOS_DEFAULT;
+  if (argc > 6) {
+    const std::string dir = argv[6];
+    const std::string mine = dir + "/" + id + "/";
+    auto& p = pqos.properties().properties();
+    p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + dir + "/ca.pem");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + mine + "cert.pem");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + mine + "key.pem");
+    p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + dir + "/ca.pem");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", "file://" + dir + "/governance.p7s");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + mine + "permissions.p7s");
+    p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+    pub_qos.partition().push_back(id.c_str());
+    sub_qos.partition().push_back("*");
+  }
   DomainParticipant* participant = DomainParticipantFactory::get_instance()->create_participant(domain, pqos);
-  if (!participant) return 1;
-  Publisher* pub = participant->create_publisher(PUBLISHER_QOS_DEFAULT);
-  Subscriber* sub = participant->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (!participant) {
+    std::fprintf(stderr, "foreign_vehicle: cannot create a participant on domain %u%s\n", unsigned(domain),
+                 argc > 6 ? " with these credentials" : "");
+    return 1;
+  }
+  Publisher* pub = participant->create_publisher(pub_qos);
+  Subscriber* sub = participant->create_subscriber(sub_qos);
 
   auto topic = [&](const char* name, TopicDataType* type) {
     TypeSupport ts(type);

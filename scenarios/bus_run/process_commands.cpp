@@ -35,6 +35,7 @@ struct CommonArgs {
   bool ros2 = false;
   double startup_timeout_s = 60.0;  // waiting for the other components
   double silence_timeout_s = 10.0;  // nothing heard from the run for this long: peers gone
+  std::string security_dir;         // DDS Security credentials (plume keys); empty: none
 };
 
 void add_common(CLI::App* sub, CommonArgs& a) {
@@ -50,13 +51,17 @@ void add_common(CLI::App* sub, CommonArgs& a) {
   sub->add_option("--silence-timeout", a.silence_timeout_s,
                   "Seconds without a message after which the peers are taken to be gone")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--security", a.security_dir,
+                  "DDS Security credentials folder (from plume keys); this component uses its own identity in it");
 }
 
-components::DdsBusOptions bus_options(const CommonArgs& a) {
+// `identity`: the role this process speaks as under --security.
+components::DdsBusOptions bus_options(const CommonArgs& a, const std::string& identity) {
   components::DdsBusOptions o;
   o.domain_id = a.domain;
   o.transport = a.transport == "udp" ? components::DdsTransport::kUdp : components::DdsTransport::kSharedMemory;
   o.ros2_naming = a.ros2;
+  if (!a.security_dir.empty()) o.security = {a.security_dir, identity};
   return o;
 }
 
@@ -104,7 +109,7 @@ Scenario load(const CommonArgs& a) {
 
 int world_command(const CommonArgs& a, std::size_t observers, double answer_timeout_s, double realtime_speed) {
   const Scenario s = load(a);
-  components::DdsBus bus(bus_options(a));
+  components::DdsBus bus(bus_options(a, "world"));
   world::WorldServiceConfig wc = world_config(s, a.run, run_seed_for(s, a.run));
   wc.expected_observers = observers;
   wc.publish_clock = a.ros2;
@@ -136,7 +141,7 @@ int vehicle_command(const CommonArgs& a, const std::string& id) {
     std::fprintf(stderr, "error: %s: no vehicle with id '%s' in /vehicles\n", a.scenario.c_str(), id.c_str());
     return kExitUsage;
   }
-  components::DdsBus bus(bus_options(a));
+  components::DdsBus bus(bus_options(a, id));
   vehicles::VehicleComponent vehicle(bus, vehicle_config(s, a.run, *spec));
   std::string why;
   if (!spin_supervised(bus, {&vehicle}, vehicle, a, why)) {
@@ -149,7 +154,7 @@ int vehicle_command(const CommonArgs& a, const std::string& id) {
 
 int score_command(const CommonArgs& a, const std::string& result_path, bool trace) {
   const Scenario s = load(a);
-  components::DdsBus bus(bus_options(a));
+  components::DdsBus bus(bus_options(a, "scorer"));
   RunRecorderConfig rc = recorder_config(s, a.run, run_seed_for(s, a.run));
   rc.record_trace = trace;
   RunRecorder recorder(bus, rc);

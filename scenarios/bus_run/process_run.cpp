@@ -34,6 +34,7 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
                                   "--seed", std::to_string(scenario.master_seed), "--domain",
                                   std::to_string(domain), "--transport", o.transport};
     if (o.ros2) argv.push_back("--ros2");
+    if (!o.security_dir.empty()) argv.insert(argv.end(), {"--security", o.security_dir});
     return argv;
   };
   (void)run_seed;  // the processes derive it from (master seed, run index), as run_seed_for does

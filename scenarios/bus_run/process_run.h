@@ -23,6 +23,7 @@ struct ProcessRunOptions {
   bool ros2 = false;
   double answer_timeout_s = 2.0;
   double wall_limit_s = 600.0;
+  std::string security_dir;     // DDS Security credentials (plume keys); empty: none
 };
 
 RunResult run_in_processes(const ProcessRunOptions& options, const Scenario& scenario, std::uint32_t run_index,

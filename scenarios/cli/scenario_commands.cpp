@@ -60,6 +60,7 @@ struct RunArgs {
   std::uint32_t trace = 0;
   bool quiet = false;
   std::string bus;
+  std::string security;
 };
 
 int run_command(const RunArgs& a, const RunFunction& run, const AfterBatch& after_batch) {
@@ -139,9 +140,18 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
                     "Where each run's components live: " + CLI::detail::join(names, ", ") + " (default " +
                         names.front() + ")")
         ->check(CLI::IsMember(names));
+    sub->add_option("--security", args->security,
+                    "DDS Security credentials folder (from plume keys); with --bus dds");
     return [args, buses, after_batch] {
-      for (const auto& b : buses)
-        if (b.first == args->bus) return run_command(*args, b.second(args->scenario), after_batch);
+      for (const auto& b : buses) {
+        if (b.first != args->bus) continue;
+        RunFunction run;
+        const int status = run_reporting_errors([&] {
+          run = b.second(RunDeployment{args->scenario, args->security});
+          return 0;
+        });
+        return status != 0 ? status : run_command(*args, run, after_batch);
+      }
       return 2;
     };
   });

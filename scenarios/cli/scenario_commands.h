@@ -12,8 +12,13 @@
 namespace plume::scenarios {
 
 // How `plume run --bus NAME` executes one run of a batch: the factory gets
-// the scenario file's path and returns the run function.
-using RunFunctionFactory = std::function<RunFunction(const std::string& scenario_path)>;
+// the scenario file's path and the DDS Security credentials folder (empty:
+// none; a bus without a network refuses one) and returns the run function.
+struct RunDeployment {
+  std::string scenario_path;
+  std::string security_dir;
+};
+using RunFunctionFactory = std::function<RunFunction(const RunDeployment& deployment)>;
 using BusChoices = std::vector<std::pair<std::string, RunFunctionFactory>>;
 
 // Adds run, validate and merge to the plume host (components/cli). Call once
@@ -23,7 +28,7 @@ using BusChoices = std::vector<std::pair<std::string, RunFunctionFactory>>;
 // `after_batch(dir)` runs once a batch or a merge has written its folder (the
 // host passes the HTML report writer).
 using AfterBatch = std::function<void(const std::filesystem::path& results_dir)>;
-void register_subcommands(BusChoices buses = {{"cores", [](const std::string&) { return RunFunction(run_single); }}},
+void register_subcommands(BusChoices buses = {{"cores", [](const RunDeployment&) { return RunFunction(run_single); }}},
                           AfterBatch after_batch = {});
 
 }  // namespace plume::scenarios

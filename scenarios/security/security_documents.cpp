@@ -1,0 +1,113 @@
+#include "scenarios/security/security_documents.h"
+
+#include "components/topics.h"
+
+namespace plume::scenarios::security {
+
+namespace topics = components::topics;
+
+namespace {
+
+std::vector<std::string> with_ros2_names(std::vector<std::string> names) {
+  const std::size_t n = names.size();
+  for (std::size_t i = 0; i < n; ++i) names.push_back("rt/" + names[i]);
+  return names;
+}
+
+std::string topic_list(const std::vector<std::string>& names, const char* indent) {
+  std::string out;
+  for (const auto& t : names) out += std::string(indent) + "<topic>" + t + "</topic>\n";
+  return out;
+}
+
+}  // namespace
+
+std::string subject_name(const Role& role) { return "CN=" + role.name + ",O=plume-swarm"; }
+
+std::vector<std::string> published_topics(RoleKind kind) {
+  switch (kind) {
+    case RoleKind::kWorld:
+      return with_ros2_names(
+          {topics::kRunInfo, topics::kSensorReading, topics::kRunStatus, topics::kPlumeSnapshot, topics::kClock});
+    case RoleKind::kVehicle:
+      return with_ros2_names(
+          {topics::kVehicleAnnounce, topics::kVehicleState, topics::kLcdpEvent, topics::kSourceDeclaration});
+    case RoleKind::kObserver:
+      return with_ros2_names({topics::kVehicleAnnounce});
+  }
+  return {};
+}
+
+std::string governance_xml(const GovernanceOptions& o) {
+  const char* data = o.encrypt_payload ? "ENCRYPT" : "SIGN";
+  return std::string(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- plume-swarm governance: every participant authenticates (PKI-DH), discovery
+     and liveliness are encrypted, every topic is access-controlled. -->
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      <domains>
+        <id_range><min>0</min><max>232</max></id_range>
+      </domains>
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>)") +
+         data + R"(</metadata_protection_kind>
+          <data_protection_kind>)" + data + R"(</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+)";
+}
+
+std::string permissions_xml(const Role& role, const std::string& not_before, const std::string& not_after) {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+  <permissions>
+    <grant name=")" + role.name + R"(">
+      <subject_name>)" + subject_name(role) + R"(</subject_name>
+      <validity>
+        <not_before>)" + not_before + R"(</not_before>
+        <not_after>)" + not_after + R"(</not_after>
+      </validity>
+      <allow_rule>
+        <domains><id_range><min>0</min><max>232</max></id_range></domains>
+        <publish>
+          <topics>
+)" + topic_list(published_topics(role.kind), "            ") +
+         R"(          </topics>
+          <partitions>
+            <partition>)" + role.name + R"(</partition>
+          </partitions>
+        </publish>
+        <subscribe>
+          <topics>
+            <topic>*</topic>
+          </topics>
+          <partitions>
+            <partition>*</partition>
+          </partitions>
+        </subscribe>
+      </allow_rule>
+      <default>DENY</default>
+    </grant>
+  </permissions>
+</dds>
+)";
+}
+
+}  // namespace plume::scenarios::security
