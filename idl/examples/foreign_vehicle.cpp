@@ -200,7 +200,11 @@ int main(int argc, char** argv) {
     while (status_r->take_next_sample(&status, &si) == ReturnCode_t::RETCODE_OK) {
       if (si.valid_data && status.run_id() == run_id.c_str() && status.phase() >= 3) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the last answer get out
-        DomainParticipantFactory::get_instance()->delete_participant(participant);  // fails unless emptied; fine at exit
+        // An orderly goodbye; with security it also stops Fast DDS's threads
+        // before OpenSSL's at-exit cleanup runs under them.
+        for (DataReader* r : {info_r, reading_r, status_r}) waitset.detach_condition(r->get_statuscondition());
+        participant->delete_contained_entities();
+        DomainParticipantFactory::get_instance()->delete_participant(participant);
         return 0;
       }
     }
