@@ -286,7 +286,11 @@ std::vector<SchemaProblem> JsonSchema::validate(const json& doc) const {
   }
   std::vector<SchemaProblem> out;
   std::set<std::string> seen;
-  for (const auto& [pointer, description] : errors) {
+  for (const auto& error : errors) {
+    // Named references, not structured bindings: C++17 lambdas cannot capture
+    // those (clang refuses; the fuzz build uses clang).
+    const std::string& pointer = error.first;
+    const std::string& description = error.second;
     const bool has_deeper = std::any_of(errors.begin(), errors.end(), [&](const auto& other) {
       return other.first.size() > pointer.size() && other.first.compare(0, pointer.size(), pointer) == 0 &&
              other.first[pointer.size()] == '/';

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "tests/world/paper_run_info.h"
 #include "world/service/sample_checks.h"
 
 namespace plume::world {
@@ -15,19 +16,7 @@ namespace {
 
 namespace msg = plume_msgs::msg;
 
-msg::RunInfo paper_info() {
-  msg::RunInfo info;
-  info.run_id("paper_table1/3");
-  info.dt_s(0.01);
-  info.steps_per_period(10);
-  info.t_start_s(60.0);
-  info.t_max_s(1000.0);
-  info.area_x_min_m(0.0);
-  info.area_x_max_m(100.0);
-  info.area_y_min_m(-50.0);
-  info.area_y_max_m(50.0);
-  return info;
-}
+msg::RunInfo paper_info() { return testing::paper_run_info("paper_table1/3"); }
 
 SampleLimits limits() { return sample_limits(paper_info(), {{"auv1", {"siz_t", "siz_f"}}, {"auv2", {"siz_f"}}}); }
 
