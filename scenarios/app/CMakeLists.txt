@@ -5,6 +5,7 @@ add_executable(plume main.cpp)
 target_link_libraries(plume PRIVATE
   plume_scenarios           # run, validate, merge
   plume_report              # report
+  plume_security            # keys
   plume_bus_run             # world, vehicle, score (the world service, vehicle component and run recorder alone)
   plume_world_service
   plume_vehicle_component

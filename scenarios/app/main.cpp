@@ -16,7 +16,9 @@
 #include "scenarios/bus_run/process_batch.h"
 #include "scenarios/cli/scenario_commands.h"
 #include "scenarios/report/report.h"
+#include "scenarios/batch_error.h"
 #include "scenarios/results_files.h"
+#include "scenarios/security/keys_command.h"
 
 namespace {
 
@@ -27,7 +29,13 @@ namespace ps = plume::scenarios;
 // Fast DDS, one domain per concurrent run.
 ps::BusChoices bus_choices() {
   return {
-      {"inprocess", [](const ps::BusRunSetup&) { return ps::RunFunction(ps::run_single_inprocess); }},
+      {"inprocess",
+       [](const ps::BusRunSetup& setup) {
+         if (!setup.security_dir.empty()) {
+           throw ps::BatchError("--security applies to --bus dds: the in-process bus has no network to secure");
+         }
+         return ps::RunFunction(ps::run_single_inprocess);
+       }},
       {"dds", ps::process_run_function},
   };
 }
@@ -50,6 +58,7 @@ int main(int argc, char** argv) {
   ps::register_world_subcommand();                        // world: the world service alone
   ps::register_vehicle_subcommand();                      // vehicle: one vehicle component alone
   ps::register_score_subcommand();                        // score: the run recorder alone
+  ps::security::register_keys_subcommand();               // keys: DDS Security credentials for a scenario
 
   std::map<std::string, std::function<int()>> runners;
   for (auto& entry : plume::cli::subcommand_registry()) {

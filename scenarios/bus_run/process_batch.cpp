@@ -18,6 +18,7 @@ RunFunction process_run_function(const BusRunSetup& setup) {
   o.scenario_path = (setup.results_dir / results_files::kScenario).string();
   o.scratch_dir = setup.results_dir / results_files::kTempDir;
   o.domain_base = setup.domain_base;
+  o.security_dir = setup.security_dir;
   return [o](const Scenario& s, std::uint32_t i, std::uint64_t seed, const RunOptions& ro) {
     return run_in_processes(o, s, i, seed, ro);
   };

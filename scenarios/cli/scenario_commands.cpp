@@ -61,6 +61,7 @@ struct RunArgs {
   bool quiet = false;
   std::string bus;
   std::uint32_t domain_base = 100;
+  std::string security;
 };
 
 int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatch& after_batch) {
@@ -75,7 +76,7 @@ int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatc
     o.trace_runs = a.trace;
     o.progress = a.quiet ? Progress::Style::kOff : Progress::Style::kAuto;
     o.folder_lock = std::make_shared<FolderLock>(o.out_dir, "plume run");  // held for the report too
-    const BatchResult r = run_batch(s, o, bus(BusRunSetup{o.out_dir, a.domain_base}));
+    const BatchResult r = run_batch(s, o, bus(BusRunSetup{o.out_dir, a.domain_base, a.security}));
     if (r.runs_resumed) {
       std::printf("resumed %u completed runs, ran %u\n", r.runs_resumed, r.runs_executed);
     }
@@ -145,6 +146,8 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
                     "Where each run's components live: " + CLI::detail::join(names, ", ") + " (default " +
                         names.front() + ")")
         ->check(CLI::IsMember(names));
+    sub->add_option("--security", args->security,
+                    "DDS Security credentials folder (from plume keys); with --bus dds");
     return [args, buses, after_batch] {
       for (const auto& b : buses)
         if (b.first == args->bus) return run_command(*args, b.second, after_batch);

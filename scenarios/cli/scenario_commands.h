@@ -16,6 +16,7 @@ namespace plume::scenarios {
 struct BusRunSetup {
   std::filesystem::path results_dir;  // holds scenario.json (what the runs load) and tmp/ (their scratch)
   std::uint32_t domain_base = 100;    // --domain-base: the first DDS domain a run may claim
+  std::string security_dir;           // --security: DDS Security credentials (empty: none; a bus without a network refuses one)
 };
 
 // How `plume run --bus NAME` executes one run of a batch: the factory gets
