@@ -30,9 +30,11 @@ struct LcdpRecord {
   double t_s = 0.0;
   Eigen::Vector2d p_m = Eigen::Vector2d::Zero();
   double flow_direction_rad = 0.0;
+  std::uint8_t contact_leaf = 0;  // vehicles::Lcdp::contact_leaf: 0 Find-Plume, 1..3 cloverleaf leaf
 
   bool operator==(const LcdpRecord& o) const {
-    return t_s == o.t_s && p_m == o.p_m && flow_direction_rad == o.flow_direction_rad;
+    return t_s == o.t_s && p_m == o.p_m && flow_direction_rad == o.flow_direction_rad &&
+           contact_leaf == o.contact_leaf;
   }
 };
 

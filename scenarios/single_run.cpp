@@ -144,7 +144,7 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
       s.agent.absorb(s.samples.data(), n_steps);
       VehicleRunResult& out = result.vehicles[k];
       for (const vehicles::Lcdp& l : s.agent.new_lcdps()) {
-        out.lcdps.push_back({mission_time_s(l.t_s, t_start_s, dt_s), l.p_m, l.flow_direction_rad});
+        out.lcdps.push_back({mission_time_s(l.t_s, t_start_s, dt_s), l.p_m, l.flow_direction_rad, l.contact_leaf});
       }
       for (const vehicles::Declaration& d : s.agent.new_declarations()) {
         out.declarations.push_back({std::string(d.declarator), mission_time_s(d.t_s, t_start_s, dt_s), d.p_m, d.lcdps_used});

@@ -28,9 +28,10 @@ struct AgentParams {
   // Advect the vehicle by the current, estimated as the latest filtered
   // measured flow (off in the paper profile: its 2 m/s flow equals top speed).
   bool advect_by_current = false;
-  // Time constant of the first-order filter on the measured flow vector that
-  // the behaviors steer by; 0 uses each latest sample as it is. Bounds [0, 10].
-  double flow_filter_time_constant_s = 0.5;
+  // Time constant of an optional first-order filter on the measured flow
+  // vector that the behaviors steer by; 0 (the paper: eqs. 1-2 use the
+  // measured w_d(t)) uses each latest sample as it is. Bounds [0, 10].
+  double flow_filter_time_constant_s = 0.0;
 };
 
 // The mission one agent flies.

@@ -6,25 +6,44 @@
 
 namespace plume::vehicles {
 
-CloverleafState ReacquirePlume::start(const Lcdp& lcdp, const Eigen::Vector2d& vehicle_m) const {
+void ReacquirePlume::lay_out(CloverleafState& s) const {
+  const Eigen::Vector2d w(std::cos(s.upflow_rad), std::sin(s.upflow_rad));
+  const Eigen::Vector2d n = s.side * Eigen::Vector2d(-w.y(), w.x());
+  // Point at `length` from c, `from_up` from w toward n (negative: toward −n).
+  const auto at = [&](double length, double from_up) {
+    return Eigen::Vector2d(s.center_m + length * (std::cos(from_up) * w + std::sin(from_up) * n));
+  };
+  const double a = params_.leaf_axis_from_upflow_rad, d = params_.leaf_half_width_rad;
+  const double L = params_.leaf_length_m, L3 = params_.down_leaf_length_m;
+  const double d3 = params_.down_leaf_half_width_rad;
+  const Eigen::Vector2d tips[CloverleafState::kLeaves][2] = {
+      {at(L, a - d), at(L, a + d)},                   // leaf 1, side m: up-flow tip first
+      {at(L, -(a - d)), at(L, -(a + d))},             // leaf 2, side −m
+      {at(L3, kPi - d3), at(L3, -(kPi - d3))},        // leaf 3: out on side m, back on −m
+  };
+  for (int leaf = 0; leaf < CloverleafState::kLeaves; ++leaf) {
+    const int k = leaf * CloverleafState::kSubgoalsPerLeaf;
+    s.subgoals_m[k] = tips[leaf][0];
+    s.subgoals_m[k + 1] = tips[leaf][1];
+    s.subgoals_m[k + 2] = s.center_m;
+  }
+}
+
+CloverleafState ReacquirePlume::start(const Lcdp& lcdp, const Eigen::Vector2d& vehicle_m,
+                                      int previous_side) const {
   CloverleafState s;
   s.center_m = lcdp.p_m;
   s.leg_start_m = vehicle_m;
-  const double up = lcdp.flow_direction_rad + kPi;
-  const double a = params_.leaf_axis_from_upflow_rad, d = params_.leaf_half_width_rad;
-  const double L = params_.leaf_length_m;
-  const auto at = [&](double ang) {
-    return Eigen::Vector2d(lcdp.p_m + L * Eigen::Vector2d(std::cos(ang), std::sin(ang)));
-  };
-  // Leaf 1 runs counter-clockwise, leaf 2 its mirror image, leaf 3 down-flow.
-  const double axes[3] = {up + a, up - a, up + kPi};
-  const double first_side[3] = {-d, d, -d};
-  for (int leaf = 0; leaf < 3; ++leaf) {
-    const int k = leaf * CloverleafState::kSubgoalsPerLeaf;
-    s.subgoals_m[k] = at(axes[leaf] + first_side[leaf]);
-    s.subgoals_m[k + 1] = at(axes[leaf] - first_side[leaf]);
-    s.subgoals_m[k + 2] = lcdp.p_m;
+  s.upflow_rad = wrap_angle_rad(lcdp.flow_direction_rad + kPi);
+  if (params_.alternate_sides) {
+    s.side = previous_side > 0 ? -1 : 1;
+  } else {
+    // The side of c away from the vehicle: the first excursion crosses the
+    // plume axis up-flow of c.
+    const Eigen::Vector2d left(-std::sin(s.upflow_rad), std::cos(s.upflow_rad));
+    s.side = (vehicle_m - lcdp.p_m).dot(left) > 0.0 ? -1 : 1;
   }
+  lay_out(s);
   return s;
 }
 
@@ -43,6 +62,10 @@ void ReacquirePlume::advance(const Eigen::Vector2d& vehicle_m, CloverleafState& 
     if (++s.subgoal == CloverleafState::kSubgoals) {
       s.subgoal = 0;
       ++s.repetition;
+      if (params_.alternate_sides) {
+        s.side = -s.side;
+        lay_out(s);
+      }
     }
   }
 }

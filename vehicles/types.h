@@ -38,6 +38,9 @@ struct Lcdp {
   Eigen::Vector2d p_m = Eigen::Vector2d::Zero();
   double flow_direction_rad = 0.0;
   std::uint32_t index = 0;  // 0, 1, 2, ... in the order recorded
+  // Where the Maintain-Plume episode that ended here began: 0 in Find-Plume,
+  // 1..3 on that cloverleaf leaf (a re-contact during Reacquire-Plume).
+  std::uint8_t contact_leaf = 0;
 };
 
 // A source declaration. declarator names a static string (the declarator's

@@ -192,6 +192,8 @@ void VehicleAgent::absorb(const Sample* samples, int n) {
       if (activity_ == MaintainActivity::kTrackOut) cross_sign_ = -cross_sign_;  // new contact: counter-turn
       activity_ = MaintainActivity::kTrackIn;
     } else {  // Find-Plume or Reacquire-Plume: Maintain-Plume inhibits both
+      contact_leaf_ = mode_ == Mode::kReacquirePlume ? static_cast<std::uint8_t>(cloverleaf_.leaf()) : 0;
+      if (mode_ == Mode::kReacquirePlume) cloverleaf_side_ = cloverleaf_.side;
       set_mode(Mode::kMaintainPlume);
       activity_ = MaintainActivity::kTrackIn;
       cross_sign_ = crossing_sign(period_poses_[j].heading_rad);
@@ -203,7 +205,7 @@ void VehicleAgent::absorb(const Sample* samples, int n) {
 void VehicleAgent::record_lcdp() {
   assert(have_detection_);
   const Lcdp l{last_detection_t_s_, last_detection_p_m_, last_detection_flow_rad_,
-               static_cast<std::uint32_t>(queue_.size())};
+               static_cast<std::uint32_t>(queue_.size()), contact_leaf_};
   queue_.push(l);
   new_lcdps_.push_back(l);
 }
@@ -217,12 +219,13 @@ void VehicleAgent::after_samples() {
     } else {
       record_lcdp();  // Maintain-Plume hands over to Reacquire-Plume
       set_mode(Mode::kReacquirePlume);
-      cloverleaf_ = reacquire_plume_.start(queue_.most_recent(0), p);
+      cloverleaf_ = reacquire_plume_.start(queue_.most_recent(0), p, cloverleaf_side_);
     }
   }
   if (mode_ == Mode::kReacquirePlume) {
     reacquire_plume_.advance(p, cloverleaf_);
     if (reacquire_plume_.finished(cloverleaf_)) {
+      cloverleaf_side_ = cloverleaf_.side;
       set_mode(Mode::kFindPlume);
       find_started_ = false;  // sweep again from here
     }

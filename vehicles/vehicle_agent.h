@@ -121,6 +121,8 @@ class VehicleAgent {
   double last_detection_flow_rad_ = 0.0;
   // Reacquire-Plume
   CloverleafState cloverleaf_;
+  int cloverleaf_side_ = 0;       // side m of the last cloverleaf flown, 0 before the first
+  std::uint8_t contact_leaf_ = 0;  // where the current Maintain-Plume episode began (Lcdp::contact_leaf)
   // Avoidance: neighbours for the next plan_period, those of the one before
   // (to estimate their velocities), and our own last pose of the period before
   // last (for ours, from the same kind of poses the neighbours send).

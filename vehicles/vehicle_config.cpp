@@ -68,6 +68,9 @@ void fields(P& p, F&& f, ReacquirePlumeParams*) {
   f("leaf_length_m", p.leaf_length_m);
   f("leaf_half_width_rad", p.leaf_half_width_rad);
   f("leaf_axis_from_upflow_rad", p.leaf_axis_from_upflow_rad);
+  f("down_leaf_length_m", p.down_leaf_length_m);
+  f("down_leaf_half_width_rad", p.down_leaf_half_width_rad);
+  f("alternate_sides", p.alternate_sides);
   f("capture_radius_m", p.capture_radius_m);
   f("repetitions", p.repetitions);
 }

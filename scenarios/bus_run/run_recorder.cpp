@@ -20,7 +20,7 @@ RunRecorder::RunRecorder(components::Bus& bus, RunRecorderConfig config)
                                                if (Track* t = track(e.vehicle_id().to_string())) {
                                                  t->out.lcdps.push_back({mission_t(e.t_s()),
                                                                          Eigen::Vector2d(e.x_m(), e.y_m()),
-                                                                         e.flow_direction_rad()});
+                                                                         e.flow_direction_rad(), e.contact_leaf()});
                                                }
                                              })),
       declaration_in_(bus.subscribe<msg::SourceDeclaration>(

@@ -42,7 +42,8 @@ void to_json(nlohmann::json& j, const RunResult& r) {
       decl.push_back({{"declarator", d.declarator}, {"t_s", d.t_s}, {"p_m", xy(d.p_m)}, {"lcdps_used", d.lcdps_used}});
     auto& lcdps = jv["lcdps"] = nlohmann::json::array();
     for (const auto& l : v.lcdps)
-      lcdps.push_back({{"t_s", l.t_s}, {"p_m", xy(l.p_m)}, {"flow_direction_rad", l.flow_direction_rad}});
+      lcdps.push_back({{"t_s", l.t_s}, {"p_m", xy(l.p_m)}, {"flow_direction_rad", l.flow_direction_rad},
+                       {"contact_leaf", l.contact_leaf}});
     jv["first_near_source_t_s"] =
         v.first_near_source_t_s ? nlohmann::json(*v.first_near_source_t_s) : nlohmann::json(nullptr);
     jv["mission_complete"] = v.mission_complete;
@@ -67,7 +68,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
                                 d.at("lcdps_used").get<std::uint32_t>()});
     }
     for (const auto& l : jv.at("lcdps")) {
-      v.lcdps.push_back({l.at("t_s").get<double>(), xy(l.at("p_m")), l.at("flow_direction_rad").get<double>()});
+      v.lcdps.push_back({l.at("t_s").get<double>(), xy(l.at("p_m")), l.at("flow_direction_rad").get<double>(),
+                         l.at("contact_leaf").get<std::uint8_t>()});
     }
     const auto& near = jv.at("first_near_source_t_s");
     if (!near.is_null()) v.first_near_source_t_s = near.get<double>();

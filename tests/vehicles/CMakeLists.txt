@@ -5,6 +5,7 @@ add_executable(vehicles_tests
   siz_t_test.cpp
   siz_f_test.cpp
   behaviors_test.cpp
+  cloverleaf_test.cpp
   mode_transitions_test.cpp
   end_to_end_test.cpp
   allocation_test.cpp

@@ -66,31 +66,10 @@ TEST(FindPlume, LegReversesBeforeTheBoundary) {
   EXPECT_LT(std::sin(c.heading_rad), 0.0);  // now heading toward -y
 }
 
-TEST(ReacquirePlume, LeavesOneAndTwoAreUpflowAndCrossflowLeafThreeDownflow) {
-  ReacquirePlume r(ReacquirePlumeParams{});
-  const Lcdp l{0.0, Eigen::Vector2d(40, 0), 0.0, 0};  // flow to +x, up-flow -x
-  const CloverleafState s = r.start(l, Eigen::Vector2d(38, 2));
-  for (int leaf = 0; leaf < 2; ++leaf) {  // leaves 1 and 2
-    const Eigen::Vector2d a = s.subgoals_m[3 * leaf] - l.p_m, b = s.subgoals_m[3 * leaf + 1] - l.p_m;
-    EXPECT_LT(a.x(), 0.0) << leaf;  // both tips on the up-flow side
-    EXPECT_LT(b.x(), 0.0) << leaf;
-    const Eigen::Vector2d axis = a + b;
-    EXPECT_GT(std::abs(axis.y()), std::abs(axis.x())) << leaf;  // the leaf reaches out across the flow
-  }
-  // Leaf 1 on one side, leaf 2 on the other.
-  EXPECT_LT((s.subgoals_m[0] - l.p_m).y() * (s.subgoals_m[3] - l.p_m).y(), 0.0);
-  // Leaf 3 down-flow, straddling the centreline.
-  const Eigen::Vector2d a = s.subgoals_m[6] - l.p_m, b = s.subgoals_m[7] - l.p_m;
-  EXPECT_GT(a.x(), 10.0);
-  EXPECT_NEAR(a.y(), -b.y(), 1e-9);
-  // Each leaf closes at the LCDP.
-  for (int leaf = 0; leaf < 3; ++leaf) EXPECT_EQ(s.subgoals_m[leaf * 3 + 2], l.p_m);
-}
-
 TEST(ReacquirePlume, HeadingPointsAtTheSubgoalEquationThree) {
   ReacquirePlume r(ReacquirePlumeParams{});
   const Lcdp l{0.0, Eigen::Vector2d(40, 0), 0.0, 0};
-  CloverleafState s = r.start(l, Eigen::Vector2d(40, 0.5));
+  CloverleafState s = r.start(l, Eigen::Vector2d(40, 0.5), 0);
   const Eigen::Vector2d p(40, 0.5);
   const Command c = r.step(p, s);
   const Eigen::Vector2d g = s.subgoals_m[s.subgoal] - p;
@@ -100,7 +79,7 @@ TEST(ReacquirePlume, HeadingPointsAtTheSubgoalEquationThree) {
 TEST(ReacquirePlume, PassedSubgoalCountsAsReached) {
   ReacquirePlume r(ReacquirePlumeParams{});
   const Lcdp l{0.0, Eigen::Vector2d(0, 0), 0.0, 0};
-  CloverleafState s = r.start(l, Eigen::Vector2d(0, 0));
+  CloverleafState s = r.start(l, Eigen::Vector2d(0, 0), 0);
   const Eigen::Vector2d goal = s.subgoals_m[0];
   r.advance(goal * 1.2 + Eigen::Vector2d(0, 3), s);  // beyond the goal along the leg, 3 m off
   EXPECT_EQ(s.subgoal, 1);

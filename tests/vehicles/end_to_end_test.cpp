@@ -57,13 +57,24 @@ TEST(EndToEnd, TracesASteadyWedgePlumeAndDeclaresNearTheSource) {
 }
 
 TEST(EndToEnd, TracesAnIntermittentPlumeAndDeclaresNearTheSource) {
-  for (unsigned seed : {1u, 2u, 3u}) {
+  // The cloverleaf of Fig. 2b re-contacts a continuous plume where leaves 1
+  // and 2 cross it at the LCDP, so now and then the LCDPs stay a few metres
+  // behind the source (the paper's SIZ_F: 88.8 % within 2 m, not all). Every
+  // mission must declare within the 10 m success radius, and most within 2 m.
+  const Eigen::Vector2d source(20, 0);
+  int siz_f_within_2m = 0;
+  constexpr int kSeeds = 12;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
     testing::SyntheticPlume plume;
     plume.detect_probability = 0.1;
     plume.rng.seed(seed);
     const Outcome o = fly(plume);
-    expect_declared_near_source(o, Eigen::Vector2d(20, 0), 5.0, 2.5);
+    expect_declared_near_source(o, source, 10.0, 10.0);
+    for (const Declaration& d : o.declarations) {
+      if (d.declarator == "siz_f" && (d.p_m - source).norm() <= 2.0) ++siz_f_within_2m;
+    }
   }
+  EXPECT_GE(siz_f_within_2m, 2 * kSeeds / 3);
 }
 
 TEST(EndToEnd, TracesAPlumeInAnObliqueFlow) {

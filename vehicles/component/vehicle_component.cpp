@@ -135,6 +135,7 @@ void VehicleComponent::publish_events() {
     e.x_m(l.p_m.x());
     e.y_m(l.p_m.y());
     e.flow_direction_rad(l.flow_direction_rad);
+    e.contact_leaf(l.contact_leaf);
     lcdp_out_.publish(e);
   }
   for (const Declaration& d : agent_->new_declarations()) {
