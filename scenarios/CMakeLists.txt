@@ -14,6 +14,7 @@ add_custom_command(
 
 add_library(plume_scenarios STATIC
   scoring.cpp
+  lcdp_statistics.cpp
   swarm_scoring.cpp
   scenario.cpp
   schema_check.cpp

@@ -39,7 +39,11 @@ std::string score_to_json_line(const Score& s) {
   j["dx_m"] = opt(s.dx_m);
   j["dy_m"] = opt(s.dy_m);
   j["t_d_s"] = opt(s.t_d_s);
+  j["t_after_near_s"] = opt(s.t_after_near_s);
   j["lcdps"] = s.lcdps;
+  j["contact_leaf"] = s.lcdp_stats.contact_origin;
+  j["lcdp_interval_bins"] = s.lcdp_stats.interval_bins;
+  j["lcdp_interval_sum_s"] = s.lcdp_stats.interval_sum_s;
   return j.dump();
 }
 
@@ -62,7 +66,11 @@ Score score_from_json_line(const std::string& line) {
     s.dx_m = get_opt(j, "dx_m");
     s.dy_m = get_opt(j, "dy_m");
     s.t_d_s = get_opt(j, "t_d_s");
+    s.t_after_near_s = get_opt(j, "t_after_near_s");
     s.lcdps = j.at("lcdps").get<std::uint32_t>();
+    s.lcdp_stats.contact_origin = j.at("contact_leaf").get<decltype(s.lcdp_stats.contact_origin)>();
+    s.lcdp_stats.interval_bins = j.at("lcdp_interval_bins").get<decltype(s.lcdp_stats.interval_bins)>();
+    s.lcdp_stats.interval_sum_s = j.at("lcdp_interval_sum_s").get<double>();
   } catch (const json::exception& e) {
     throw std::runtime_error(e.what());
   }

@@ -1,7 +1,9 @@
 #pragma once
 // runs.jsonl: one JSON object per line per (run, vehicle, declarator):
 //   {"run","seed","vehicle","declarator","outcome","x_m","y_m","t_s",
-//    "error_m","dx_m","dy_m","t_d_s","lcdps"}
+//    "error_m","dx_m","dy_m","t_d_s","t_after_near_s","lcdps",
+//    "contact_leaf":[find_plume, leaf_1, leaf_2, leaf_3],
+//    "lcdp_interval_bins":[counts per kLcdpIntervalEdges_s bin],"lcdp_interval_sum_s"}
 // (absent quantities are null). No wall-clock fields, so equal runs give equal
 // lines. Lines are written in run order through a reorder buffer, so the file
 // never depends on how many threads produced it, and flushed after each run

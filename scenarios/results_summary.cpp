@@ -18,6 +18,41 @@ std::optional<double> get_opt(const nlohmann::json& j, const char* key) {
   return v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
 }
 
+nlohmann::ordered_json lcdp_statistics_to_json(const LcdpStatistics& s) {
+  nlohmann::ordered_json contact;
+  static constexpr const char* kOrigins[kContactOrigins] = {"find_plume", "leaf_1", "leaf_2", "leaf_3"};
+  for (std::size_t i = 0; i < kContactOrigins; ++i) contact[kOrigins[i]] = s.contact_origin[i];
+  nlohmann::ordered_json bins = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < kLcdpIntervalBins; ++i) {
+    nlohmann::ordered_json b;
+    b["from_s"] = i == 0 ? 0.0 : kLcdpIntervalEdges_s[i - 1];
+    b["to_s"] = i < kLcdpIntervalEdges_s.size() ? nlohmann::ordered_json(kLcdpIntervalEdges_s[i])
+                                                : nlohmann::ordered_json(nullptr);
+    b["count"] = s.interval_bins[i];
+    bins.push_back(b);
+  }
+  nlohmann::ordered_json j;
+  j["contact_origin"] = contact;
+  j["intervals"] = s.intervals();
+  j["mean_interval_s"] = s.intervals() ? nlohmann::ordered_json(s.interval_sum_s / s.intervals())
+                                       : nlohmann::ordered_json(nullptr);
+  j["interval_sum_s"] = s.interval_sum_s;
+  j["interval_bins"] = bins;
+  return j;
+}
+
+LcdpStatistics lcdp_statistics_from_json(const nlohmann::json& j) {
+  LcdpStatistics s;
+  const auto& contact = j.at("contact_origin");
+  s.contact_origin = {contact.at("find_plume").get<std::uint32_t>(), contact.at("leaf_1").get<std::uint32_t>(),
+                      contact.at("leaf_2").get<std::uint32_t>(), contact.at("leaf_3").get<std::uint32_t>()};
+  const auto& bins = j.at("interval_bins");
+  if (bins.size() != kLcdpIntervalBins) throw std::runtime_error("interval_bins: expected 9 bins");
+  for (std::size_t i = 0; i < kLcdpIntervalBins; ++i) s.interval_bins[i] = bins[i].at("count").get<std::uint32_t>();
+  s.interval_sum_s = j.at("interval_sum_s").get<double>();
+  return s;
+}
+
 }  // namespace
 
 nlohmann::ordered_json summary_to_json(const Summary& m) {
@@ -35,6 +70,8 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
   j["within_2_5m"] = m.within_2_5m;
   j["within_5_10m"] = m.within_5_10m;
   j["mean_time_to_declare_s"] = opt(m.mean_time_to_declare_s);
+  j["mean_t_after_near_s"] = opt(m.mean_t_after_near_s);
+  j["lcdp_statistics"] = lcdp_statistics_to_json(m.lcdps);
   return j;
 }
 
@@ -53,6 +90,8 @@ Summary summary_from_json(const nlohmann::json& j) {
   m.within_2_5m = j.at("within_2_5m").get<std::uint32_t>();
   m.within_5_10m = j.at("within_5_10m").get<std::uint32_t>();
   m.mean_time_to_declare_s = get_opt(j, "mean_time_to_declare_s");
+  m.mean_t_after_near_s = get_opt(j, "mean_t_after_near_s");
+  m.lcdps = lcdp_statistics_from_json(j.at("lcdp_statistics"));
   return m;
 }
 

@@ -2,7 +2,9 @@
 // summary.json: per declarator (and per vehicle when there are several) the
 // Table I fields — runs, success, success_rate, spurious, over_time, lost,
 // mean_dx_m, mean_dy_m, mean_error_m, within_2m, within_2_5m, within_5_10m,
-// mean_time_to_declare_s — plus the scenario name, master seed, runs, version
+// mean_time_to_declare_s (T_D from leaving home), mean_t_after_near_s (from the
+// first time within 10 m), lcdp_statistics (contact origins of the LCDPs and
+// the distribution of the time between them) — plus the scenario name, master seed, runs, version
 // and the batch's wall time. With several vehicles, "swarm": per group
 // (all_declarators, then each declarator) the SwarmSummary fields.
 

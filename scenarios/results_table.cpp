@@ -39,7 +39,8 @@ const PaperTable1Row* paper_row(std::string_view declarator) {
 
 constexpr const char* kHeader =
     "| Method | Success rate | Spurious declaration / over time | Source declaration error "
-    "| Error within 2 m | Error within 2–5 m | Error within 5–10 m | Time cost for declaration |\n"
+    "| Error within 2 m | Error within 2–5 m | Error within 5–10 m "
+    "| Time cost for declaration (T̄_D from leaving home) |\n"
     "|---|---|---|---|---|---|---|---|\n";
 
 std::string paper_line(const PaperTable1Row& p) {
@@ -65,7 +66,31 @@ std::string our_line(const std::string& label, const Summary& m) {
          opt_m(m.mean_error_m) + " | " + count_of(m.within_2m, m.success) + " | " +
          count_of(m.within_2_5m, m.success) + " | " + count_of(m.within_5_10m, m.success) +
          " | T̄_D = " +
-         (m.mean_time_to_declare_s ? fmt("%.2f s", *m.mean_time_to_declare_s) : "–") + " |\n";
+         (m.mean_time_to_declare_s ? fmt("%.2f s", *m.mean_time_to_declare_s) : "–") +
+         (m.mean_t_after_near_s ? "; after first within 10 m " + fmt("%.2f s", *m.mean_t_after_near_s) : "") +
+         " |\n";
+}
+
+std::string lcdp_header() {
+  std::string h = "| Declarator | LCDPs | begun in Find-Plume | on leaf 1 | on leaf 2 | on leaf 3 | mean interval |";
+  std::string rule = "|---|---|---|---|---|---|---|";
+  for (std::size_t i = 0; i < kLcdpIntervalBins; ++i) {
+    h += i < kLcdpIntervalEdges_s.size()
+             ? " " + fmt("%.0f", i ? kLcdpIntervalEdges_s[i - 1] : 0.0) + "–" + fmt("%.0f s |", kLcdpIntervalEdges_s[i])
+             : " ≥ " + fmt("%.0f s |", kLcdpIntervalEdges_s.back());
+    rule += "---|";
+  }
+  return h + "\n" + rule + "\n";
+}
+
+std::string lcdp_line(const std::string& label, const LcdpStatistics& s) {
+  std::uint32_t total = 0;
+  for (std::uint32_t c : s.contact_origin) total += c;
+  std::string line = "| " + label + " | " + std::to_string(total);
+  for (std::uint32_t c : s.contact_origin) line += " | " + count_of(c, total);
+  line += " | " + (s.intervals() ? fmt("%.1f s", s.interval_sum_s / s.intervals()) : std::string("–"));
+  for (std::uint32_t c : s.interval_bins) line += " | " + std::to_string(c);
+  return line + " |\n";
 }
 
 constexpr const char* kSwarmHeader =
@@ -105,6 +130,13 @@ std::string table_markdown(const GroupedSummary& grouped, const TableInfo& info)
     if (const PaperTable1Row* p = paper_row(name)) md += paper_line(*p);
     md += our_line("ours: " + method_label(name, info), m);
   }
+  md += "\n## LCDPs\n\n"
+        "Every LCDP recorded up to a declarator's declaration (or the end of the mission), by where its "
+        "Maintain-Plume episode began — in Find-Plume or as a re-contact on cloverleaf leaf 1, 2 "
+        "(cross-flow, up-flow side; leaf 1 is flown first) or 3 (down-flow) — and the time from each LCDP "
+        "to the next, counted per bin.\n\n";
+  md += lcdp_header();
+  for (const auto& [name, m] : grouped.by_declarator) md += lcdp_line(method_label(name, info), m.lcdps);
   if (grouped.by_vehicle.size() > 1) {
     md += "\n## Per vehicle\n\n";
     md += kHeader;

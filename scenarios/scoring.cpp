@@ -1,4 +1,6 @@
 #include "scenarios/scoring.h"
+
+#include <limits>
 #include "scenarios/named_groups.h"
 
 #include <cmath>
@@ -33,7 +35,8 @@ ErrorBin error_bin(double error_m) {
 bool Score::operator==(const Score& o) const {
   return run == o.run && seed == o.seed && vehicle == o.vehicle && declarator == o.declarator &&
          outcome == o.outcome && x_m == o.x_m && y_m == o.y_m && t_s == o.t_s &&
-         error_m == o.error_m && dx_m == o.dx_m && dy_m == o.dy_m && t_d_s == o.t_d_s &&
+         error_m == o.error_m && dx_m == o.dx_m && dy_m == o.dy_m && t_d_s == o.t_d_s && t_after_near_s == o.t_after_near_s &&
+         lcdp_stats == o.lcdp_stats &&
          lcdps == o.lcdps;
 }
 
@@ -45,6 +48,7 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
   s.vehicle = std::move(vehicle);
   s.declarator = std::move(declarator);
   s.lcdps = input.lcdps_at_end;
+  s.lcdp_stats = input.lcdp_stats;
 
   const auto& d = input.first_declaration;
   // A declaration after T_max does not count: the mission has failed by then.
@@ -66,20 +70,24 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
   s.error_m = e.norm();
   s.outcome = *s.error_m <= params.success_radius_m ? Outcome::kSuccess : Outcome::kSpurious;
 
-  // T_D (section IV): from the first time within 10 m of the source to the
-  // declaration; undefined if the vehicle had not been that close by then.
+  // T_D: the mission's time cost from leaving home (mission time 0; the
+  // paper's "time cost ... SIZ_F saves about 14.5 % energy"). The time since
+  // the vehicle first came within 10 m of the source is kept beside it;
+  // undefined if it had not been that close by then.
+  s.t_d_s = d->t_s;
   if (input.first_near_source_t_s && *input.first_near_source_t_s <= d->t_s) {
-    s.t_d_s = d->t_s - *input.first_near_source_t_s;
+    s.t_after_near_s = d->t_s - *input.first_near_source_t_s;
   }
   return s;
 }
 
 Summary summarize(const std::vector<const Score*>& scores) {
   Summary m;
-  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0;
-  std::uint32_t n_td = 0;
+  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0, sum_near = 0.0;
+  std::uint32_t n_td = 0, n_near = 0;
   for (const Score* s : scores) {
     ++m.runs;
+    m.lcdps.add(s->lcdp_stats);
     switch (s->outcome) {
       case Outcome::kSuccess: {
         ++m.success;
@@ -96,6 +104,10 @@ Summary summarize(const std::vector<const Score*>& scores) {
           sum_td += *s->t_d_s;
           ++n_td;
         }
+        if (s->t_after_near_s) {
+          sum_near += *s->t_after_near_s;
+          ++n_near;
+        }
         break;
       }
       case Outcome::kSpurious: ++m.spurious; break;
@@ -110,6 +122,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
     m.mean_error_m = sum_err / m.success;
   }
   if (n_td) m.mean_time_to_declare_s = sum_td / n_td;
+  if (n_near) m.mean_t_after_near_s = sum_near / n_near;
   return m;
 }
 
@@ -152,6 +165,8 @@ std::vector<Score> score_run(const ScoringParams& params, const RunResult& run) 
         in.first_declaration = DeclarationInput{d.t_s, d.p_m, recorded};
         break;
       }
+      in.lcdp_stats = lcdp_statistics(
+          v.lcdps, in.first_declaration ? in.first_declaration->t_s : std::numeric_limits<double>::infinity());
       out.push_back(score_declarator(params, run.run_index, run.run_seed, v.id, name, in));
     }
   }

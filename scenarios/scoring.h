@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenarios/lcdp_statistics.h"
 #include "scenarios/run_result.h"
 #include "scenarios/swarm_scoring.h"
 
@@ -76,6 +77,7 @@ struct DeclaratorInput {
   std::optional<double> first_near_source_t_s;        // ProximityTracker::first_t_s()
   std::uint32_t lcdps_at_end = 0;                     // LCDPs recorded by the end of the mission
   bool lost = false;                                  // dropped by the world
+  LcdpStatistics lcdp_stats;                          // of the LCDPs up to the declaration (or the end)
 };
 
 // One line of runs.jsonl: a (run, vehicle, declarator) outcome.
@@ -88,8 +90,12 @@ struct Score {
   std::optional<double> x_m, y_m, t_s;  // the declaration (absent if none)
   std::optional<double> error_m;        // |declared − source|
   std::optional<double> dx_m, dy_m;     // declared − source in the mean-flow frame
-  std::optional<double> t_d_s;          // T_D = t_s − first time within 10 m
+  // T_D, the paper's time cost: declaration time − the time the vehicle left
+  // home (mission time 0), i.e. t_s.
+  std::optional<double> t_d_s;
+  std::optional<double> t_after_near_s;  // declaration time − first time within 10 m of the source
   std::uint32_t lcdps = 0;              // LCDPs recorded by the declaration (or the end)
+  LcdpStatistics lcdp_stats;            // of those LCDPs
 
   bool operator==(const Score& other) const;
 };
@@ -108,7 +114,9 @@ struct Summary {
   std::uint32_t lost = 0;
   std::optional<double> mean_dx_m, mean_dy_m, mean_error_m;
   std::uint32_t within_2m = 0, within_2_5m = 0, within_5_10m = 0;
-  std::optional<double> mean_time_to_declare_s;  // over successes whose T_D is defined
+  std::optional<double> mean_time_to_declare_s;  // T̄_D from leaving home, over successes
+  std::optional<double> mean_t_after_near_s;     // over successes that had come within 10 m
+  LcdpStatistics lcdps;                          // summed over every score (not only successes)
 };
 
 Summary summarize(const std::vector<const Score*>& scores);

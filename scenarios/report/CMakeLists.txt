@@ -16,6 +16,7 @@ add_library(plume_report STATIC
   figure_declarations.cpp
   figure_error_histogram.cpp
   figure_time_histogram.cpp
+  figure_lcdp_statistics.cpp
   figure_outcomes.cpp
   figure_vehicles.cpp
   markdown_html.cpp

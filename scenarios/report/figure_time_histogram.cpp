@@ -19,8 +19,7 @@ BarChartSpec time_histogram_spec(const std::vector<Score>& scores, const std::ve
   for (const Score& s : scores) {
     if (counted(s)) top_s = std::max(top_s, *s.t_d_s);
   }
-  // T_D can be negative only if a declaration came before the vehicle was
-  // near the source, which is never a success; bins start at 0.
+  // T_D is mission time, never negative; bins start at 0.
   const std::vector<double> edges = edges_covering(top_s, 10);
   BarChartSpec spec;
   spec.title = "Time cost T_D histogram";

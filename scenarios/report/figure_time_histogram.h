@@ -1,7 +1,7 @@
 #pragma once
-// Distribution of the time cost T_D per declarator (successful declarations
-// whose T_D is defined): from first coming within 10 m of the source to the
-// declaration, as in Table I's last column.
+// Distribution of the time cost T_D per declarator (successful declarations):
+// from leaving home (the start of the mission) to the declaration, Table I's
+// last column.
 
 #include <string>
 #include <vector>

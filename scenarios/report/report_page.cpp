@@ -11,6 +11,7 @@
 #include "scenarios/report/figure_error_histogram.h"
 #include "scenarios/report/figure_outcomes.h"
 #include "scenarios/report/figure_time_histogram.h"
+#include "scenarios/report/figure_lcdp_statistics.h"
 #include "scenarios/report/figure_vehicles.h"
 #include "scenarios/report/mission_section.h"
 #include "scenarios/report/palette.h"
@@ -131,8 +132,17 @@ std::string distributions_html(const ResultsFolder& f) {
     if (const PaperTable1Row* p = paper_row(name)) means += ", paper " + fixed(p->mean_time_to_declare_s, 2) + " s";
   }
   html += figure(bar_chart_svg(time_histogram_spec(f.scores, declarators)),
-                 "Time cost T_D of the successful declarations, from first coming within 10 m of the source "
-                 "to the declaration. Mean T̄_D: " + means + ".");
+                 "Time cost T_D of the successful declarations, from leaving home (the start of the "
+                 "mission) to the declaration. Mean T̄_D: " + means + ".");
+  html += "</div>\n<div class=\"figrow\">\n";
+  html += figure(bar_chart_svg(contact_leaf_spec(f.summary.by_declarator)),
+                 "The LCDPs recorded up to each declaration, by where the Maintain-Plume episode that ended "
+                 "in them began: in Find-Plume, or as a re-contact on cloverleaf leaf 1, 2 (cross-flow, "
+                 "up-flow of the LCDP) or 3 (down-flow along the centreline; the paper expects it once the "
+                 "vehicle has overshot the source).");
+  html += figure(bar_chart_svg(lcdp_interval_spec(f.summary.by_declarator)),
+                 "Time from each LCDP to the next, up to each declaration; near the source one cloverleaf "
+                 "cycle.");
   html += "</div>\n";
   return html;
 }

@@ -42,7 +42,7 @@ TEST(ResultsFolder, MissingFolderOrFilesAreNamed) {
   std::ofstream(dir / "scenario.json") << R"({"name": "x", "vehicles": [{"id": "auv1"}]})";
   EXPECT_NE(error_of(dir).find("runs.jsonl: missing"), std::string::npos) << error_of(dir);
   std::ofstream(dir / "runs.jsonl")
-      << R"({"run":0,"seed":1,"vehicle":"auv1","declarator":"siz_t","outcome":"over_time","x_m":null,"y_m":null,"t_s":null,"error_m":null,"dx_m":null,"dy_m":null,"t_d_s":null,"lcdps":0})"
+      << R"({"run":0,"seed":1,"vehicle":"auv1","declarator":"siz_t","outcome":"over_time","x_m":null,"y_m":null,"t_s":null,"error_m":null,"dx_m":null,"dy_m":null,"t_d_s":null,"t_after_near_s":null,"lcdps":0,"contact_leaf":[0,0,0,0],"lcdp_interval_bins":[0,0,0,0,0,0,0,0,0],"lcdp_interval_sum_s":0.0})"
       << "\n";
   EXPECT_NE(error_of(dir).find("summary.json: missing"), std::string::npos) << error_of(dir);
   std::ofstream(dir / "summary.json") << "{\"scenario\": ";

@@ -1,5 +1,6 @@
 add_executable(scenarios_tests
   scoring_test.cpp
+  lcdp_statistics_test.cpp
   swarm_scoring_test.cpp
   results_runs_test.cpp
   scenario_loader_test.cpp

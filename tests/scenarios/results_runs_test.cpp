@@ -18,6 +18,9 @@ Score make(std::uint32_t run, Outcome outcome) {
   s.declarator = "siz_f";
   s.outcome = outcome;
   s.lcdps = 9;
+  s.lcdp_stats.contact_origin = {1, 2, 0, 6};
+  s.lcdp_stats.interval_bins = {0, 1, 0, 0, 2, 3, 1, 0, 1};
+  s.lcdp_stats.interval_sum_s = 0.1 + 214.37;
   if (outcome != Outcome::kOverTime) {
     s.x_m = 20.1 + run;
     s.y_m = -0.3;
@@ -25,7 +28,8 @@ Score make(std::uint32_t run, Outcome outcome) {
     s.error_m = 0.1 / 3.0;
     s.dx_m = 0.1;
     s.dy_m = -0.3;
-    s.t_d_s = 187.79;
+    s.t_d_s = 321.07;
+    s.t_after_near_s = 187.79;
   }
   return s;
 }

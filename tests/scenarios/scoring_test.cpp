@@ -55,7 +55,7 @@ TEST(Scoring, NoDeclarationIsOverTimeWithNullFields) {
   in.lcdps_at_end = 7;
   const Score s = score(in);
   EXPECT_EQ(s.outcome, Outcome::kOverTime);
-  EXPECT_FALSE(s.x_m || s.y_m || s.t_s || s.error_m || s.dx_m || s.dy_m || s.t_d_s);
+  EXPECT_FALSE(s.x_m || s.y_m || s.t_s || s.error_m || s.dx_m || s.dy_m || s.t_d_s || s.t_after_near_s);
   EXPECT_EQ(s.lcdps, 7u);
 }
 
@@ -84,11 +84,17 @@ TEST(Scoring, ErrorsAreInTheMeanFlowFrame) {
   EXPECT_NEAR(*s.error_m, std::sqrt(10.0), 1e-12);
 }
 
-TEST(Scoring, TimeCostCountsFromFirstComingWithinTenMetres) {
-  EXPECT_DOUBLE_EQ(*score(declared_at({20.0, 1.0}, 300.0, 112.5)).t_d_s, 187.5);
-  EXPECT_FALSE(score(declared_at({20.0, 1.0}, 300.0, std::nullopt)).t_d_s);
-  // Came near only after declaring: no time cost.
-  EXPECT_FALSE(score(declared_at({20.0, 1.0}, 300.0, 301.0)).t_d_s);
+TEST(Scoring, TimeCostCountsFromLeavingHome) {
+  // Mission time 0 is when the vehicle leaves home.
+  EXPECT_DOUBLE_EQ(*score(declared_at({20.0, 1.0}, 300.0, 112.5)).t_d_s, 300.0);
+  EXPECT_DOUBLE_EQ(*score(declared_at({20.0, 1.0}, 300.0, std::nullopt)).t_d_s, 300.0);
+}
+
+TEST(Scoring, TimeAfterNearCountsFromFirstComingWithinTenMetres) {
+  EXPECT_DOUBLE_EQ(*score(declared_at({20.0, 1.0}, 300.0, 112.5)).t_after_near_s, 187.5);
+  EXPECT_FALSE(score(declared_at({20.0, 1.0}, 300.0, std::nullopt)).t_after_near_s);
+  // Came near only after declaring: undefined.
+  EXPECT_FALSE(score(declared_at({20.0, 1.0}, 300.0, 301.0)).t_after_near_s);
 }
 
 TEST(ProximityTracker, RecordsFirstTimeWithinRadiusInclusive) {
@@ -130,7 +136,8 @@ TEST(Summary, CountsEveryOutcomeAndBinAndAveragesSuccessesOnly) {
   EXPECT_DOUBLE_EQ(*m.mean_dx_m, (2.0 + 5.0 + 0.0 + 0.0) / 4);
   EXPECT_DOUBLE_EQ(*m.mean_dy_m, (0.0 + 0.0 - 10.0 + 0.5) / 4);
   EXPECT_DOUBLE_EQ(*m.mean_error_m, (2.0 + 5.0 + 10.0 + 0.5) / 4);
-  EXPECT_DOUBLE_EQ(*m.mean_time_to_declare_s, (200.0 + 300.0 + 300.0) / 3);
+  EXPECT_DOUBLE_EQ(*m.mean_time_to_declare_s, (300.0 + 400.0 + 500.0 + 250.0) / 4);
+  EXPECT_DOUBLE_EQ(*m.mean_t_after_near_s, (200.0 + 300.0 + 300.0) / 3);
 }
 
 TEST(Summary, NoSuccessesGiveNullMeans) {
@@ -138,7 +145,7 @@ TEST(Summary, NoSuccessesGiveNullMeans) {
   s.outcome = Outcome::kOverTime;
   const Summary m = summarize({&s});
   EXPECT_EQ(m.runs, 1u);
-  EXPECT_FALSE(m.mean_dx_m || m.mean_error_m || m.mean_time_to_declare_s);
+  EXPECT_FALSE(m.mean_dx_m || m.mean_error_m || m.mean_time_to_declare_s || m.mean_t_after_near_s);
   EXPECT_DOUBLE_EQ(m.success_rate, 0.0);
 }
 
@@ -149,7 +156,7 @@ TEST(ScoreRun, OneScorePerVehicleAndDeclaratorFirstDeclarationCounts) {
   VehicleRunResult a;
   a.id = "a";
   a.declarators = {"siz_t", "siz_f"};
-  a.lcdps = {{10.0, {30, 0}, 0.0}, {20.0, {25, 0}, 0.0}, {30.0, {21, 0}, 0.0}};
+  a.lcdps = {{10.0, {30, 0}, 0.0, 0}, {20.0, {25, 0}, 0.0, 3}, {30.0, {21, 0}, 0.0, 1}};
   a.declarations = {{"siz_f", 25.0, {21.0, 0.0}, 2}, {"siz_f", 40.0, {60.0, 0.0}, 3}};
   a.first_near_source_t_s = 15.0;
   VehicleRunResult b;
@@ -166,8 +173,16 @@ TEST(ScoreRun, OneScorePerVehicleAndDeclaratorFirstDeclarationCounts) {
   EXPECT_EQ(scores[1].declarator, "siz_f");
   EXPECT_EQ(scores[1].outcome, Outcome::kSuccess);
   EXPECT_DOUBLE_EQ(*scores[1].x_m, 21.0);
-  EXPECT_DOUBLE_EQ(*scores[1].t_d_s, 10.0);
+  EXPECT_DOUBLE_EQ(*scores[1].t_d_s, 25.0);
+  EXPECT_DOUBLE_EQ(*scores[1].t_after_near_s, 10.0);
   EXPECT_EQ(scores[1].lcdps, 2u);  // LCDPs recorded by t = 25 s
+  // The LCDP statistics stop at the declaration too: two LCDPs, one interval.
+  EXPECT_EQ(scores[1].lcdp_stats.contact_origin, (std::array<std::uint32_t, 4>{1, 0, 0, 1}));
+  EXPECT_EQ(scores[1].lcdp_stats.intervals(), 1u);
+  EXPECT_DOUBLE_EQ(scores[1].lcdp_stats.interval_sum_s, 10.0);
+  // siz_t never declared: every LCDP of the mission.
+  EXPECT_EQ(scores[0].lcdp_stats.contact_origin, (std::array<std::uint32_t, 4>{1, 1, 0, 1}));
+  EXPECT_EQ(scores[0].lcdp_stats.intervals(), 2u);
   EXPECT_EQ(scores[1].run, 5u);
   EXPECT_EQ(scores[1].seed, 42u);
   EXPECT_EQ(scores[2].vehicle, "b");
