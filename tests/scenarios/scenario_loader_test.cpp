@@ -174,7 +174,7 @@ TEST(ScenarioLoader, ReportsEveryProblemAtOnce) {
 }
 
 TEST(ScenarioFiles, ShippedScenariosValidate) {
-  for (const char* name : {"paper_table1.json", "smoke.json"}) {
+  for (const char* name : {"paper_table1.json", "best_accuracy.json", "smoke.json", "swarm3.json"}) {
     EXPECT_NO_THROW(load_scenario_file(testing::source_dir() / "scenarios" / name)) << name;
   }
 }
@@ -200,6 +200,27 @@ TEST(ScenarioFiles, PaperTable1HoldsThePapersSetup) {
   EXPECT_EQ(a.siz_t.lcdp_count, 6);
   EXPECT_DOUBLE_EQ(a.siz_f.epsilon_m, 6.0);
   EXPECT_EQ(a.siz_f.n_min, 6);
+  // The paper's mechanism: eqs. (1)-(2) steer by the measured flow.
+  EXPECT_DOUBLE_EQ(a.flow_filter_time_constant_s, 0.0);
+}
+
+TEST(ScenarioFiles, BestAccuracyRunsOnThePapersWorldWithThePapersDeclarators) {
+  const Scenario p = load_scenario_file(testing::source_dir() / "scenarios" / "paper_table1.json");
+  const Scenario b = load_scenario_file(testing::source_dir() / "scenarios" / "best_accuracy.json");
+  EXPECT_EQ(nlohmann::json(b.world), nlohmann::json(p.world));
+  EXPECT_EQ(nlohmann::json(b.instruments), nlohmann::json(p.instruments));
+  EXPECT_EQ(b.mission.t_max_s, p.mission.t_max_s);
+  EXPECT_EQ(b.mission.spin_up_s, p.mission.spin_up_s);
+  EXPECT_EQ(b.mission.control_period_s, p.mission.control_period_s);
+  EXPECT_EQ(b.master_seed, p.master_seed);
+  ASSERT_EQ(b.vehicles.size(), 1u);
+  EXPECT_EQ(b.vehicles[0].home_m, p.vehicles[0].home_m);
+  const auto& a = b.vehicles[0].agent;
+  const auto& q = p.vehicles[0].agent;
+  EXPECT_EQ(nlohmann::json(a.siz_t), nlohmann::json(q.siz_t));
+  EXPECT_EQ(nlohmann::json(a.siz_f), nlohmann::json(q.siz_f));
+  EXPECT_EQ(nlohmann::json(a.dynamics), nlohmann::json(q.dynamics));
+  EXPECT_EQ(nlohmann::json(a.autopilot), nlohmann::json(q.autopilot));
 }
 
 TEST(DidYouMean, EditDistanceAndThreshold) {
