@@ -5,6 +5,7 @@ add_executable(report_tests
   bar_chart_test.cpp
   figure_declarations_test.cpp
   figure_histograms_test.cpp
+  figure_lcdp_statistics_test.cpp
   figure_outcomes_test.cpp
   figure_mission_test.cpp
   markdown_html_test.cpp
