@@ -80,9 +80,10 @@ TEST(ReportEndToEnd, PageHoldsEveryFigureAndSectionAndNothingExternal) {
   // One vehicle: no per-vehicle comparison.
   EXPECT_EQ(html.find("<section id=\"vehicles\">"), std::string::npos);
   // Two mission panels (first declaration, end) of the traced run 0, two
-  // declarator scatters, two histograms, the outcome chart.
+  // declarator scatters, two histograms, the two LCDP charts (contact leaf,
+  // intervals), the outcome chart.
   const std::vector<std::string> figures = figures_of(html);
-  ASSERT_EQ(figures.size(), 7u);
+  ASSERT_EQ(figures.size(), 9u);
   for (const std::string& f : figures) EXPECT_GT(drawing_elements(f), 20u) << f.substr(0, 200);
   EXPECT_EQ(count(html, "<h3>Run "), 1u);
   EXPECT_NE(html.find("Trajectory from the folder's trace CSV"), std::string::npos);
@@ -128,9 +129,10 @@ TEST(ReportEndToEnd, TwoVehiclesWithoutTracesGetAComparisonAndAReplayedMission) 
   EXPECT_NE(html.find("No trace CSV for this run"), std::string::npos);
   EXPECT_EQ(html.find("class=\"warning\""), std::string::npos);
   const std::vector<std::string> figures = figures_of(html);
-  // Mission panels (one or two), two scatters, two histograms, outcomes, two vehicle charts.
-  ASSERT_GE(figures.size(), 8u);
-  const std::string& end_panel = figures[figures.size() - 8];
+  // Mission panels (one or two), two scatters, two histograms, two LCDP
+  // charts, outcomes, two vehicle charts.
+  ASSERT_GE(figures.size(), 10u);
+  const std::string& end_panel = figures[figures.size() - 10];
   EXPECT_EQ(count(end_panel, "class=\"home\""), 2u);
   EXPECT_NE(end_panel.find(">auv2</text>"), std::string::npos);
   EXPECT_EQ(count(figures[figures.size() - 2], "class=\"bar\""), 4u);  // 2 vehicles x 2 declarators
