@@ -1,5 +1,6 @@
 #include "tests/components/ticker_echo.h"
 
+#include "components/run_phase.h"
 #include "components/topics.h"
 
 namespace plume::components::testing {
@@ -9,22 +10,19 @@ namespace msg = plume_msgs::msg;
 Ticker::Ticker(Bus& bus, TickerOptions options)
     : options_(options),
       master_(options.lockstep),
-      step_out_(bus.advertise<msg::SensorReading>(topics::kSensorReading)),
-      status_out_(bus.advertise<msg::RunStatus>(topics::kRunStatus, TopicQos::latched())),
-      answer_in_(bus.subscribe<msg::VehicleState>(topics::kVehicleState,
-                                                  [this](const msg::VehicleState& s) {
-                                                    const std::string id = s.vehicle_id().to_string();
-                                                    if (!master_.on_answer(id, s.period())) return;
-                                                    double value = 0.0;
-                                                    for (const auto& p : s.poses()) value += p.x_m() + p.y_m();
-                                                    answers_.push_back({id, s.period(), value});
-                                                  })),
-      announce_in_(bus.subscribe<msg::VehicleAnnounce>(
-          topics::kVehicleAnnounce,
-          [this](const msg::VehicleAnnounce& a) {
-            if (master_.add_participant(a.vehicle_id().to_string())) kinds_.push_back(a.kind().to_string());
-          },
-          TopicQos::latched())) {
+      step_out_(bus.advertise(topics::kSensorReading)),
+      status_out_(bus.advertise(topics::kRunStatus)),
+      answer_in_(bus.subscribe(topics::kVehicleState,
+                               [this](const msg::VehicleState& s) {
+                                 const std::string id = s.vehicle_id().to_string();
+                                 if (!master_.on_answer(id, s.period())) return;
+                                 double value = 0.0;
+                                 for (const auto& p : s.poses()) value += p.x_m() + p.y_m();
+                                 answers_.push_back({id, s.period(), value});
+                               })),
+      announce_in_(bus.subscribe(topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a) {
+        if (master_.add_participant(a.vehicle_id().to_string())) kinds_.push_back(a.kind().to_string());
+      })) {
   reading_.samples().resize(options_.samples_per_round);
 }
 
@@ -60,7 +58,7 @@ void Ticker::step(Clock::time_point now) {
       done_ = true;
       msg::RunStatus status;
       status.run_id("ticker");
-      status.phase(3);
+      status.phase(msg::RunStatus_Constants::PHASE_FINISHED);
       status.period(master_.round());
       status.live_vehicles(static_cast<std::uint32_t>(master_.live().size()));
       status_out_.publish(status);
@@ -75,13 +73,11 @@ void Ticker::step(Clock::time_point now) {
 
 Echo::Echo(Bus& bus, std::string id, std::string kind)
     : id_(std::move(id)),
-      announce_out_(bus.advertise<msg::VehicleAnnounce>(topics::kVehicleAnnounce, TopicQos::latched())),
-      answer_out_(bus.advertise<msg::VehicleState>(topics::kVehicleState)),
-      step_in_(bus.subscribe<msg::SensorReading>(
-          topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
-      status_in_(bus.subscribe<msg::RunStatus>(
-          topics::kRunStatus, [this](const msg::RunStatus& s) { master_finished_ = s.phase() >= 3; },
-          TopicQos::latched())) {
+      announce_out_(bus.advertise(topics::kVehicleAnnounce)),
+      answer_out_(bus.advertise(topics::kVehicleState)),
+      step_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
+      status_in_(bus.subscribe(topics::kRunStatus,
+                               [this](const msg::RunStatus& s) { master_finished_ = run_ended(s.phase()); })) {
   msg::VehicleAnnounce a;
   a.vehicle_id(id_);
   a.kind(kind);
