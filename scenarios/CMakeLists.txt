@@ -15,6 +15,7 @@ add_custom_command(
 add_library(plume_scenarios STATIC
   score.cpp
   scoring.cpp
+  lcdp_statistics.cpp
   swarm_scoring.cpp
   scenario.cpp
   schema_check.cpp

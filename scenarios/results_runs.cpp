@@ -40,7 +40,11 @@ std::string score_to_json_line(const Score& s, const LineIdentity& identity) {
   j["dx_m"] = opt(s.dx_m);
   j["dy_m"] = opt(s.dy_m);
   j["t_d_s"] = opt(s.t_d_s);
+  j["t_from_home_s"] = opt(s.t_from_home_s);
   j["lcdps"] = s.lcdps;
+  j["contact_leaf"] = s.lcdp_stats.contact_origin;
+  j["lcdp_interval_bins"] = s.lcdp_stats.interval_bins;
+  j["lcdp_interval_sum_s"] = s.lcdp_stats.interval_sum_s;
   return j.dump();
 }
 
@@ -64,7 +68,11 @@ Score score_from_json(const json& j) {
     s.dx_m = get_opt(j, "dx_m");
     s.dy_m = get_opt(j, "dy_m");
     s.t_d_s = get_opt(j, "t_d_s");
+    s.t_from_home_s = get_opt(j, "t_from_home_s");
     s.lcdps = j.at("lcdps").get<std::uint32_t>();
+    s.lcdp_stats.contact_origin = j.at("contact_leaf").get<decltype(s.lcdp_stats.contact_origin)>();
+    s.lcdp_stats.interval_bins = j.at("lcdp_interval_bins").get<decltype(s.lcdp_stats.interval_bins)>();
+    s.lcdp_stats.interval_sum_s = j.at("lcdp_interval_sum_s").get<double>();
   } catch (const json::exception& e) {
     throw std::runtime_error(e.what());
   }

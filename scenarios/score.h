@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "scenarios/lcdp_statistics.h"
+
 namespace plume::scenarios {
 
 enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost };
@@ -26,8 +28,12 @@ struct Score {
   std::optional<double> x_m, y_m, t_s;  // the declaration (absent if none)
   std::optional<double> error_m;        // |declared − source|
   std::optional<double> dx_m, dy_m;     // declared − source in the mean-flow frame
-  std::optional<double> t_d_s;          // T_D = t_s − first time within 10 m
+  // T_D, the paper's time cost (section IV): t_s − the first time within 10 m
+  // of the source; absent if the vehicle had not been that close.
+  std::optional<double> t_d_s;
+  std::optional<double> t_from_home_s;  // t_s − the time the vehicle left home (mission time 0)
   std::uint32_t lcdps = 0;              // LCDPs recorded by the declaration (or the end)
+  LcdpStatistics lcdp_stats;            // of those LCDPs
 
   bool operator==(const Score& other) const;
 };

@@ -1,4 +1,6 @@
 #include "scenarios/scoring.h"
+
+#include <limits>
 #include "scenarios/named_groups.h"
 
 #include <cmath>
@@ -21,6 +23,7 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
   s.vehicle = std::move(vehicle);
   s.declarator = std::move(declarator);
   s.lcdps = input.lcdps_at_end;
+  s.lcdp_stats = input.lcdp_stats;
 
   const auto& d = input.first_declaration;
   // A declaration after T_max does not count: the mission has failed by then.
@@ -42,8 +45,12 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
   s.error_m = e.norm();
   s.outcome = *s.error_m <= params.success_radius_m ? Outcome::kSuccess : Outcome::kSpurious;
 
-  // T_D (section IV): from the first time within 10 m of the source to the
-  // declaration; undefined if the vehicle had not been that close by then.
+  // T_D, the paper's time cost (section IV: "defined by the period from the
+  // time when the vehicle reaches a point within 10 meters to the source
+  // location to the time when the odor source location is identified");
+  // undefined if the vehicle had not been that close by then. The time from
+  // leaving home (mission time 0) is kept beside it under its own name.
+  s.t_from_home_s = d->t_s;
   if (input.first_near_source_t_s && *input.first_near_source_t_s <= d->t_s) {
     s.t_d_s = d->t_s - *input.first_near_source_t_s;
   }
@@ -52,10 +59,11 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
 
 Summary summarize(const std::vector<const Score*>& scores) {
   Summary m;
-  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0;
-  std::uint32_t n_td = 0;
+  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0, sum_near = 0.0;
+  std::uint32_t n_td = 0, n_near = 0;
   for (const Score* s : scores) {
     ++m.runs;
+    m.lcdps.add(s->lcdp_stats);
     switch (s->outcome) {
       case Outcome::kSuccess: {
         ++m.success;
@@ -72,6 +80,10 @@ Summary summarize(const std::vector<const Score*>& scores) {
           sum_td += *s->t_d_s;
           ++n_td;
         }
+        if (s->t_from_home_s) {
+          sum_near += *s->t_from_home_s;
+          ++n_near;
+        }
         break;
       }
       case Outcome::kSpurious: ++m.spurious; break;
@@ -86,6 +98,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
     m.mean_error_m = sum_err / m.success;
   }
   if (n_td) m.mean_time_to_declare_s = sum_td / n_td;
+  if (n_near) m.mean_t_from_home_s = sum_near / n_near;
   return m;
 }
 
@@ -128,6 +141,8 @@ std::vector<Score> score_run(const ScoringParams& params, const RunResult& run) 
         in.first_declaration = DeclarationInput{d.t_s, d.p_m, recorded};
         break;
       }
+      in.lcdp_stats = lcdp_statistics(
+          v.lcdps, in.first_declaration ? in.first_declaration->t_s : std::numeric_limits<double>::infinity());
       out.push_back(score_declarator(params, run.run_index, run.run_seed, v.id, name, in));
     }
   }

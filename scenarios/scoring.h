@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenarios/lcdp_statistics.h"
 #include "scenarios/run_result.h"
 #include "scenarios/score.h"
 #include "scenarios/swarm_scoring.h"
@@ -72,6 +73,7 @@ struct DeclaratorInput {
   std::optional<double> first_near_source_t_s;        // ProximityTracker::first_t_s()
   std::uint32_t lcdps_at_end = 0;                     // LCDPs recorded by the end of the mission
   bool lost = false;                                  // dropped by the world
+  LcdpStatistics lcdp_stats;                          // of the LCDPs up to the declaration (or the end)
 };
 
 Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint64_t seed,
@@ -88,7 +90,9 @@ struct Summary {
   std::uint32_t lost = 0;
   std::optional<double> mean_dx_m, mean_dy_m, mean_error_m;
   std::uint32_t within_2m = 0, within_2_5m = 0, within_5_10m = 0;
-  std::optional<double> mean_time_to_declare_s;  // over successes whose T_D is defined
+  std::optional<double> mean_time_to_declare_s;  // T̄_D (paper, section IV: from first within 10 m), over successes that had come that close
+  std::optional<double> mean_t_from_home_s;      // declaration time from leaving home, over successes
+  LcdpStatistics lcdps;                          // summed over every score (not only successes)
 };
 
 Summary summarize(const std::vector<const Score*>& scores);

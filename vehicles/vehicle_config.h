@@ -24,7 +24,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FindPlumeParams, speed_mps, leg_angle_from_up
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MaintainPlumeParams, speed_mps, track_in_offset_rad, track_out_offset_rad,
                                    track_in_hold_s, track_out_duration_s)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReacquirePlumeParams, speed_mps, leaf_length_m, leaf_half_width_rad,
-                                   leaf_axis_from_upflow_rad, capture_radius_m, repetitions)
+                                   leaf_axis_from_upflow_rad, down_leaf_length_m, down_leaf_half_width_rad,
+                                   alternate_sides, capture_radius_m, repetitions)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReturnHomeParams, speed_mps, arrival_radius_m)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AvoidanceParams, enabled, min_separation_m, pass_distance_m, engage_distance_m,
                                    speed_mps)

@@ -11,7 +11,7 @@
 namespace plume::scenarios {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DeclarationRecord, declarator, t_s, p_m, lcdps_used)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LcdpRecord, t_s, p_m, flow_direction_rad)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LcdpRecord, t_s, p_m, flow_direction_rad, contact_leaf)
 
 void to_json(nlohmann::json& j, const RunResult& r);
 void from_json(const nlohmann::json& j, RunResult& r);
