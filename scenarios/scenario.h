@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,7 @@ struct MissionParams {
 struct VehicleSpec {
   std::string id = "auv1";                 // [A-Za-z0-9_-]{1,31} (DDS key string<32>), unique in the scenario
   Eigen::Vector2d home_m{80.0, -30.0};     // start and return point, m, inside the area
+  std::optional<double> depth_m;           // instrument depth, m, positive down, in [0, 1e4]; none = the source depth
   vehicles::AgentParams agent;             // dynamics, autopilot, behaviors, declarators
 };
 

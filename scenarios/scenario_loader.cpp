@@ -128,8 +128,10 @@ Scenario scenario_from_json(json doc, const std::string& source) {
       VehicleSpec spec;
       spec.id = v.at("id").get<std::string>();
       v.at("home_m").get_to(spec.home_m);
+      if (v.contains("depth_m")) spec.depth_m = v.at("depth_m").get<double>();
       v.erase("id");
       v.erase("home_m");
+      v.erase("depth_m");
       v.get_to(spec.agent);
       s.vehicles.push_back(std::move(spec));
     }
@@ -221,6 +223,7 @@ json scenario_to_json(const Scenario& s) {
     json jv = v.agent;
     jv["id"] = v.id;
     jv["home_m"] = v.home_m;
+    if (v.depth_m) jv["depth_m"] = *v.depth_m;
     vehicles.push_back(std::move(jv));
   }
   j["vehicles"] = std::move(vehicles);

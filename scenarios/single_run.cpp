@@ -34,7 +34,7 @@ struct Slot {
   Slot(const VehicleSpec& spec, const vehicles::MissionContext& mission, const world::InstrumentParams& instruments,
        std::uint64_t run_seed, const ScoringParams& scoring, int n_steps)
       : agent(spec.agent, mission),
-        instrument(instruments, world::instrument_seed_for(run_seed, spec.id)),
+        instrument(instruments, world::instrument_seed_for(run_seed, spec.id), spec.depth_m),
         near(scoring.source_m, scoring.success_radius_m),
         poses(static_cast<std::size_t>(n_steps)),
         track_m(static_cast<std::size_t>(n_steps)),

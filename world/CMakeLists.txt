@@ -11,6 +11,7 @@ add_library(plume_world_core STATIC
   instrument.cpp
   period.cpp
   run_seeds.cpp
+  plume_statistics.cpp
 )
 target_link_libraries(plume_world_core PUBLIC Eigen3::Eigen plume_root_include PRIVATE plume_warnings)
 

@@ -11,17 +11,19 @@ constexpr double kPerM3ToPerCm3 = 1e-6;
 }  // namespace
 
 Filaments::Filaments(const FilamentParams& params, const Area& area, const Eigen::Vector2d& source_m,
-                     std::uint64_t seed)
+                     double source_depth_m, std::uint64_t seed)
     : params_(params),
       area_(area),
       source_m_(source_m),
+      source_depth_m_(source_depth_m),
       rng_(seed),
       kernel_scale_(params.q_molecules / std::sqrt(8.0 * kPi * kPi * kPi) * kPerM3ToPerCm3),
       x_(params.max_filaments),
       y_(params.max_filaments),
+      depth_(params.max_filaments),
       r_sq_(params.max_filaments),
       birth_(params.max_filaments),
-      noise_(2 * params.max_filaments) {
+      noise_(3 * params.max_filaments) {
   const double peak_max = kernel_scale_ / (params.r0_sq_m2 * std::sqrt(params.r0_sq_m2));
   const double per_filament = params.concentration_tolerance_per_cm3 / static_cast<double>(params.max_filaments);
   cutoff_sq_ = peak_max > per_filament ? 2.0 * std::log(peak_max / per_filament) : 0.0;
@@ -32,6 +34,8 @@ double Filaments::cutoff_radius_factor() const { return std::sqrt(cutoff_sq_); }
 
 void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   const double t_end = t_s + dt_s;
+  const bool vertical = params_.dispersion == FilamentDispersion::k3d;
+  const std::size_t draws = vertical ? 3 : 2;
   const double spread = params_.centre_rel_dispersion_m_per_sqrt_s * std::sqrt(dt_s);
   const double r0_sq = params_.r0_sq_m2;
   const double gamma = params_.gamma_m2ps;
@@ -40,18 +44,21 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   const Area area = area_;
   double* __restrict xs = x_.data();
   double* __restrict ys = y_.data();
+  double* __restrict zs = depth_.data();
   double* __restrict r_sq = r_sq_.data();
   double* __restrict birth = birth_.data();
-  rng_.fill_normal(noise_.data(), 2 * count_);
+  rng_.fill_normal(noise_.data(), draws * count_);
   const double* __restrict dw = noise_.data();
   std::size_t n = count_;
   std::size_t i = 0;
   while (i < n) {
-    // Euler-Maruyama: dp = u(p) dt + sigma dW; live filaments are inside.
+    // Euler-Maruyama: dp = u(p) dt + sigma dW, u horizontal; live filaments
+    // are inside the area.
     const Eigen::Vector2d u = grid.at(xs[i], ys[i]);
     const double x = xs[i] + u.x() * dt_s + spread * dw[0];
     const double y = ys[i] + u.y() * dt_s + spread * dw[1];
-    dw += 2;
+    const double z = vertical ? zs[i] + spread * dw[2] : zs[i];
+    dw += draws;
     if (x < area.x_min_m || x > area.x_max_m || y < area.y_min_m || y > area.y_max_m) {
       ++stats_.removed;
       stats_.residence_sum_s += t_end - birth[i];
@@ -59,12 +66,14 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
       --n;
       xs[i] = xs[n];
       ys[i] = ys[n];
+      zs[i] = zs[n];
       r_sq[i] = r_sq[n];
       birth[i] = birth[n];
       continue;
     }
     xs[i] = x;
     ys[i] = y;
+    zs[i] = z;
     r_sq[i] = r0_sq + gamma * (t_end - birth[i]);
     ++i;
   }
@@ -73,6 +82,7 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
     if (count_ < params_.max_filaments) {
       xs[count_] = source_m_.x();
       ys[count_] = source_m_.y();
+      zs[count_] = source_depth_m_;
       birth[count_] = next_release_s_;
       r_sq[count_] = r0_sq + gamma * (t_end - next_release_s_);
       ++count_;
@@ -84,7 +94,7 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   }
 }
 
-double Filaments::concentration(const Eigen::Vector2d& p_m) const {
+double Filaments::concentration(const Eigen::Vector2d& p_m, double depth_m) const {
   const double px = p_m.x();
   const double py = p_m.y();
   const double c_sq = cutoff_sq_;
@@ -92,7 +102,8 @@ double Filaments::concentration(const Eigen::Vector2d& p_m) const {
   for (std::size_t i = 0; i < count_; ++i) {
     const double dx = x_[i] - px;
     const double dy = y_[i] - py;
-    const double d_sq = dx * dx + dy * dy;
+    const double dz = depth_[i] - depth_m;
+    const double d_sq = dx * dx + dy * dy + dz * dz;
     const double r_sq = r_sq_[i];
     if (d_sq < c_sq * r_sq) sum += std::exp(-0.5 * d_sq / r_sq) / (r_sq * std::sqrt(r_sq));
   }

@@ -19,6 +19,7 @@ struct FilamentView {
   std::size_t count = 0;
   const double* x_m = nullptr;
   const double* y_m = nullptr;
+  const double* depth_m = nullptr;  // positive down
   const double* r_sq_m2 = nullptr;
   const double* birth_s = nullptr;
 };
@@ -32,22 +33,25 @@ struct FilamentStats {
 };
 
 // Farrell et al. 2002 odour filaments in fixed-capacity structure-of-arrays
-// storage: Poisson release at the source, advection by the interpolated flow
-// plus centre-relative white noise (Euler-Maruyama), R^2 = R0^2 + gamma*age,
-// removal on leaving the area, concentration as a sum of Gaussian kernels.
+// storage: Poisson release at the source, advection by the interpolated
+// (horizontal) flow plus centre-relative white noise (Euler-Maruyama) in x, y
+// and, with FilamentDispersion::k3d, depth; R^2 = R0^2 + gamma*age; removal on
+// leaving the area (horizontally: the model has no surface or bottom);
+// concentration as a sum of 3-D Gaussian kernels.
 class Filaments {
  public:
-  Filaments(const FilamentParams& params, const Area& area, const Eigen::Vector2d& source_m, std::uint64_t seed);
+  Filaments(const FilamentParams& params, const Area& area, const Eigen::Vector2d& source_m, double source_depth_m,
+            std::uint64_t seed);
 
   // Moves the live filaments over [t_s, t_s + dt_s] in `flow`, removes those
   // that left the area, then releases the filaments whose Poisson release
   // times fall in the interval. No allocation.
   void step(const FlowField& flow, double t_s, double dt_s);
 
-  // Sum over filaments of Q / ((8 pi^3)^(1/2) R^3) exp(-r^2 / (2 R^2)) at p_m,
-  // molecules/cm^3 (Farrell et al. 2002). Filaments with r > c R are skipped;
-  // see cutoff_radius_factor().
-  double concentration(const Eigen::Vector2d& p_m) const;
+  // Sum over filaments of Q / ((8 pi^3)^(1/2) R^3) exp(-r^2 / (2 R^2)) at
+  // (p_m, depth_m), r the 3-D distance, molecules/cm^3 (Farrell et al. 2002).
+  // Filaments with r > c R are skipped; see cutoff_radius_factor().
+  double concentration(const Eigen::Vector2d& p_m, double depth_m) const;
 
   // c in r > c R: each skipped filament contributes at most
   // tolerance / max_filaments, because its kernel is below
@@ -55,13 +59,14 @@ class Filaments {
   double cutoff_radius_factor() const;
 
   std::size_t count() const { return count_; }
-  FilamentView view() const { return {count_, x_.data(), y_.data(), r_sq_.data(), birth_.data()}; }
+  FilamentView view() const { return {count_, x_.data(), y_.data(), depth_.data(), r_sq_.data(), birth_.data()}; }
   const FilamentStats& stats() const { return stats_; }
 
  private:
   FilamentParams params_;
   Area area_;
   Eigen::Vector2d source_m_;
+  double source_depth_m_;
   Rng rng_;
   double kernel_scale_;  // Q / (8 pi^3)^(1/2), converted to molecules/cm^3 for R in m
   double cutoff_sq_;     // c^2
@@ -69,9 +74,10 @@ class Filaments {
   std::size_t count_ = 0;
   std::vector<double> x_;
   std::vector<double> y_;
+  std::vector<double> depth_;
   std::vector<double> r_sq_;
   std::vector<double> birth_;
-  std::vector<double> noise_;  // 2 N(0, 1) draws per live filament, per step
+  std::vector<double> noise_;  // 3 (k3d) or 2 (k2d) N(0, 1) draws per live filament, per step
   FilamentStats stats_;
 };
 

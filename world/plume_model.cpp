@@ -17,7 +17,7 @@ const PlumeParams& validated(const PlumeParams& params) {
 PlumeModel::PlumeModel(const PlumeParams& params, std::uint64_t seed)
     : params_(validated(params)),
       flow_(params.flow, params.area, derive_seed(seed, "flow")),
-      filaments_(params.filaments, params.area, params.source_m, derive_seed(seed, "filaments")) {}
+      filaments_(params.filaments, params.area, params.source_m, params.source_depth_m, derive_seed(seed, "filaments")) {}
 
 void PlumeModel::step() {
   const double t_s = time_s();

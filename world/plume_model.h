@@ -29,9 +29,13 @@ class PlumeModel {
   double time_s() const { return static_cast<double>(steps_) * params_.dt_s; }
   std::uint64_t step_count() const { return steps_; }
 
-  // Concentration at p_m, molecules/cm^3: the filaments' kernel sum with the
-  // documented cut-off (Filaments::concentration).
-  double concentration(const Eigen::Vector2d& p_m) const { return filaments_.concentration(p_m); }
+  // Concentration at p_m and depth_m, molecules/cm^3: the filaments' kernel
+  // sum with the documented cut-off (Filaments::concentration).
+  double concentration(const Eigen::Vector2d& p_m, double depth_m) const {
+    return filaments_.concentration(p_m, depth_m);
+  }
+  // The same at the source depth.
+  double concentration(const Eigen::Vector2d& p_m) const { return concentration(p_m, params_.source_depth_m); }
   // True flow at p_m, m/s: bilinear on the grid, clamped outside the area.
   Eigen::Vector2d velocity(const Eigen::Vector2d& p_m) const { return flow_.velocity(p_m); }
 

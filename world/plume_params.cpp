@@ -23,6 +23,7 @@ void validate(const PlumeParams& p) {
   require(std::isfinite(a.y_min_m) && std::isfinite(a.y_max_m) && a.y_min_m < a.y_max_m, "area.y_min_m/y_max_m",
           "finite with y_min_m < y_max_m");
   require(p.source_m.allFinite() && a.contains(p.source_m), "source_m", "inside the area");
+  require(in(p.source_depth_m, 0.0, 1e4), "source_depth_m", "in [0, 1e4] m");
   require(in_open_low(p.dt_s, 0.0, 1.0), "dt_s", "in (0, 1] s");
 
   const FlowParams& f = p.flow;
@@ -41,6 +42,8 @@ void validate(const PlumeParams& p) {
   require(in(m.gamma_m2ps, 0.0, 100.0), "filaments.gamma_m2ps", "in [0, 100] m^2/s");
   require(in(m.centre_rel_dispersion_m_per_sqrt_s, 0.0, 10.0), "filaments.centre_rel_dispersion_m_per_sqrt_s",
           "in [0, 10] m/sqrt(s)");
+  require(m.dispersion == FilamentDispersion::k3d || m.dispersion == FilamentDispersion::k2d, "filaments.dispersion",
+          "3d or 2d");
   require(in_open_low(m.q_molecules, 0.0, 1e20), "filaments.q_molecules", "in (0, 1e20]");
   require(m.max_filaments >= 1 && m.max_filaments <= 1000000, "filaments.max_filaments", "in [1, 1e6]");
   require(in_open_low(m.concentration_tolerance_per_cm3, 0.0, 1e6), "filaments.concentration_tolerance_per_cm3",

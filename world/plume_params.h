@@ -34,6 +34,13 @@ struct FlowParams {
   double noise_bandwidth_radps = 0.2;
 };
 
+// Whether centre-relative dispersion also moves filaments vertically.
+// k3d: in x, y and z with the same sigma (Farrell et al. 2002; pompy's
+// default model_z_disp=True); the flow stays horizontal, so z is a random
+// walk about the source depth. k2d: in x and y only; every filament stays at
+// the source depth (pompy's model_z_disp=False).
+enum class FilamentDispersion { k3d, k2d };
+
 struct FilamentParams {
   // Poisson release rate at the source, filaments/s, in (0, 1000].
   double release_rate_hz = 10.0;
@@ -45,6 +52,8 @@ struct FilamentParams {
   // Euler-Maruyama form: dp = u dt + sigma dW. sigma = 2 m/s * sqrt(0.01 s)
   // = 0.2 m/sqrt(s) from the original per-step form. In [0, 10].
   double centre_rel_dispersion_m_per_sqrt_s = 0.2;
+  // In which directions that dispersion acts (see FilamentDispersion).
+  FilamentDispersion dispersion = FilamentDispersion::k3d;
   // Odour per filament Q, molecules, in (0, 1e20].
   double q_molecules = 8.3e8;
   // Capacity of the filament store; releases beyond it are dropped and
@@ -61,6 +70,10 @@ struct PlumeParams {
   Area area;
   // Odour source, m; must lie inside the area.
   Eigen::Vector2d source_m{20.0, 0.0};
+  // Depth of the source, m, positive down, in [0, 1e4]. The model has no
+  // surface or bottom (the flow is horizontal and the same at every depth),
+  // so only a vehicle's depth relative to this one matters.
+  double source_depth_m = 10.0;
   // World time step, s, in (0, 1].
   double dt_s = 0.01;
   FlowParams flow;

@@ -31,6 +31,7 @@ world::WorldServiceConfig world_config(const Scenario& scenario, std::uint32_t r
   wc.t_max_s = scenario.mission.t_max_s;
   wc.steps_per_period = steps_per_period(scenario);
   wc.expected_vehicles = scenario.vehicles.size();
+  for (const auto& v : scenario.vehicles) wc.vehicle_depth_m[v.id] = v.depth_m;
   wc.expected_observers = 1;  // the run recorder
   wc.snapshot_period_s = 1.0; // PlumeSnapshot at 1 Hz for viewers
   return wc;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "components/dds/dds_bus.h"
@@ -37,6 +38,26 @@ TEST(BusRun, InProcessBusEqualsDirectLoop) {
     SCOPED_TRACE("run " + std::to_string(i));
     testing::expect_same_run(direct, bus);
   }
+}
+
+TEST(BusRun, VehicleDepthReachesTheInstrumentOnTheBusAndInTheDirectLoop) {
+  RunOptions o;
+  o.record_trace = true;
+  const Scenario at_source = short_scenario();
+  const auto seed = run_seed_for(at_source, 0);
+  const RunResult shallow = run_single_inprocess(at_source, 0, seed, o);
+  double most = 0.0;
+  for (const auto& p : shallow.vehicles.at(0).trace) most = std::max(most, p.concentration);
+  EXPECT_GT(most, 100.0);  // at the source depth the vehicle meets the plume
+  Scenario deep = at_source;
+  // Filaments stray sigma sqrt(age) <= 0.2 * sqrt(60) = 1.5 m in depth: none
+  // comes near 40 m below the source.
+  deep.vehicles.at(0).depth_m = deep.world.source_depth_m + 40.0;
+  const RunResult direct = run_single(deep, 0, seed, o);
+  const RunResult bus = run_single_inprocess(deep, 0, seed, o);
+  testing::expect_same_run(direct, bus);
+  ASSERT_GT(bus.vehicles.at(0).trace.size(), 1000u);
+  for (const auto& p : bus.vehicles.at(0).trace) ASSERT_EQ(p.concentration, 0.0) << "t " << p.t_s;
 }
 
 TEST(BusRun, SwarmOnTheInProcessBusEqualsDirectLoopWithNeighbours) {

@@ -21,6 +21,10 @@ TEST(ForeignVehicle, JoinsARunBesideANativeVehicleAndIsScored) {
   Scenario s = load_scenario_file(PLUME_SOURCE_DIR "/scenarios/paper_table1.json");
   s.mission.t_max_s = 400.0;
   s.mission.spin_up_s = 30.0;
+  // The example's strategy is a toy (after 40 detections it declares the
+  // most up-flow one); the flat plume gives it those within 400 s, which is
+  // what this test needs to see it scored.
+  s.world.filaments.dispersion = world::FilamentDispersion::k2d;
   const std::uint32_t run = 0;
   const auto seed = run_seed_for(s, run);
 

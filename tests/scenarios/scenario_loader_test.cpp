@@ -117,6 +117,22 @@ TEST(ScenarioLoader, OutOfRangeGivesTheBoundsAndUnits) {
   EXPECT_HAS(r, "/runs: expected an integer in [1, 10000000] (Runs), found 0");
 }
 
+TEST(ScenarioLoader, VehicleDepthIsOptionalBoundedAndRoundTrips) {
+  const Scenario s = parse_scenario(
+      R"({"name":"x","world":{"source_depth_m":12},"vehicles":[{"id":"a","depth_m":14.5},{"id":"b"}]})", "d.json");
+  EXPECT_EQ(s.world.source_depth_m, 12.0);
+  EXPECT_EQ(s.vehicles[0].depth_m, std::optional<double>(14.5));
+  EXPECT_FALSE(s.vehicles[1].depth_m.has_value());  // the instrument then samples at the source depth
+  const Scenario back = scenario_from_json(scenario_to_json(s), "back");
+  EXPECT_EQ(back.vehicles[0].depth_m, std::optional<double>(14.5));
+  EXPECT_FALSE(back.vehicles[1].depth_m.has_value());
+  EXPECT_HAS(errors_of(R"({"name":"x","vehicles":[{"id":"a","depth_m":-1}]})"), "bad.json: /vehicles/0/depth_m: ");
+  EXPECT_HAS(errors_of(R"({"name":"x","world":{"source_depth_m":"deep"},"vehicles":[{"id":"a"}]})"),
+             "bad.json: /world/source_depth_m: ");
+  EXPECT_HAS(errors_of(R"({"name":"x","world":{"filaments":{"dispersion":"4d"}},"vehicles":[{"id":"a"}]})"),
+             "bad.json: /world/filaments/dispersion: ");
+}
+
 TEST(ScenarioLoader, MissingRequiredKeysAndBadIdsAreNamed) {
   EXPECT_HAS(errors_of(R"({"vehicles":[{"id":"a"}]})"), "bad.json: /: missing required key \"name\"");
   EXPECT_HAS(errors_of(R"({"name":"x","vehicles":[{}]})"), "/vehicles/0: missing required key \"id\"");

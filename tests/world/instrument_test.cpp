@@ -25,6 +25,30 @@ TEST(Instrument, DetectsExactlyWhenConcentrationExceedsThreshold) {
   EXPECT_GT(detections, 0);
 }
 
+TEST(Instrument, ReadsThePlumeAtItsOwnDepth) {
+  const PlumeParams p;
+  PlumeModel model(p, 2);
+  model.advance(60.0);
+  Instrument at_source(InstrumentParams{}, 1);
+  Instrument same(InstrumentParams{}, 1, p.source_depth_m);
+  Instrument deeper(InstrumentParams{}, 1, p.source_depth_m + 0.7);
+  Instrument far_below(InstrumentParams{}, 1, p.source_depth_m + 20.0);
+  int detections = 0;
+  for (int k = 0; k < 2000; ++k) {
+    model.step();
+    const Eigen::Vector2d at(22.0 + 0.01 * k, 0.0);
+    const InstrumentReading r = at_source.sample(model, at);
+    EXPECT_EQ(r.concentration, model.concentration(at, p.source_depth_m));
+    EXPECT_EQ(same.sample(model, at).concentration, r.concentration);
+    EXPECT_EQ(deeper.sample(model, at).concentration, model.concentration(at, p.source_depth_m + 0.7));
+    // Filaments stray sigma sqrt(age) < 1 m in depth here: none reaches 20 m.
+    EXPECT_EQ(far_below.sample(model, at).concentration, 0.0);
+    detections += r.detected;
+  }
+  EXPECT_GT(detections, 0);
+  EXPECT_THROW(Instrument(InstrumentParams{}, 1, std::nan("")), std::invalid_argument);
+}
+
 TEST(Instrument, MeasuredFlowIsTrueFlowPlusNoiseOfConfiguredStd) {
   const PlumeParams p;
   PlumeModel model(p, 2);

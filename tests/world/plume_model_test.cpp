@@ -6,6 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "world/plume_statistics.h"
+
 namespace plume::world {
 namespace {
 
@@ -106,29 +108,81 @@ TEST(PlumeModel, MeanConcentrationIsCentredOnTheMeanFlowLineAndWidensDownstream)
   EXPECT_GT(far.width_m, 1.3 * near.width_m);
 }
 
-TEST(PlumeModel, CentrelineIsIntermittent) {
-  // Fraction of 0.1 s samples above the detection threshold (100
-  // molecules/cm^3) 20 m downstream on the mean-flow line, over 1000 s.
-  const PlumeParams p;
-  PlumeModel model(p, 41);
-  model.advance(60.0);
-  const Eigen::Vector2d at = frame_of(p).at(20.0, 0.0);
-  int above = 0;
-  int switches = 0;
-  bool last = false;
-  const int samples = 10000;
-  for (int s = 0; s < samples; ++s) {
-    model.advance(0.1);
-    const bool now = model.concentration(at) > 100.0;
-    above += now;
-    switches += now != last;
-    last = now;
+// Centreline figures at the set-up of the pompy runs in world/README.md
+// (scripts/pompy_compare.py): 60 s spin-up, then 600 s at dt = 0.01 s, probes
+// on the mean-flow line 20 m and 50 m downstream at the source depth, a step
+// "above" when the concentration exceeds 100 molecules/cm^3. Three seeds,
+// both dispersion modes on the same flow realisations (the flow's stream does
+// not depend on the filaments), computed once for the tests below.
+class Centreline : public ::testing::Test {
+ protected:
+  struct Figures {
+    double intermittency_20m = 0.0;  // mean over the seeds
+    double intermittency_50m = 0.0;
+    double encounters_20m = 0.0;     // per 600 s, mean over the seeds
+    std::vector<double> per_seed_20m;
+  };
+  static Figures measure(FilamentDispersion dispersion) {
+    PlumeParams p;
+    p.filaments.dispersion = dispersion;
+    Figures f;
+    const std::uint64_t seeds[] = {41, 42, 43};
+    for (const std::uint64_t seed : seeds) {
+      const PlumeStatistics s = measure_plume_statistics(p, seed, PlumeStatisticsOptions{});
+      f.per_seed_20m.push_back(s.probes.at(0).intermittency);
+      f.intermittency_20m += s.probes.at(0).intermittency / 3.0;
+      f.intermittency_50m += s.probes.at(1).intermittency / 3.0;
+      f.encounters_20m += static_cast<double>(s.probes.at(0).encounters) / 3.0;
+    }
+    return f;
   }
-  const double intermittency = above / double(samples);
-  EXPECT_GT(intermittency, 0.05);
-  EXPECT_LT(intermittency, 0.95);
-  // Patchy, not one long passage: many separate encounters.
-  EXPECT_GT(switches, 100);
+  static void SetUpTestSuite() {
+    three_d_ = measure(FilamentDispersion::k3d);
+    flat_ = measure(FilamentDispersion::k2d);
+  }
+  // Intermittency at both probes within `factor` of pompy's either way, and
+  // patchy, not one long passage: at least pompy's encounters / factor.
+  static void expect_within_factor(const Figures& ours, const Figures& pompy, double factor) {
+    EXPECT_GT(ours.intermittency_20m, pompy.intermittency_20m / factor);
+    EXPECT_LT(ours.intermittency_20m, pompy.intermittency_20m * factor);
+    EXPECT_GT(ours.intermittency_50m, pompy.intermittency_50m / factor);
+    EXPECT_LT(ours.intermittency_50m, pompy.intermittency_50m * factor);
+    EXPECT_GT(ours.encounters_20m, pompy.encounters_20m / factor);
+  }
+  static Figures three_d_;
+  static Figures flat_;
+};
+Centreline::Figures Centreline::three_d_;
+Centreline::Figures Centreline::flat_;
+
+TEST_F(Centreline, ThreeDimensionalPlumeIsAsIntermittentAsPompys) {
+  // pompy (Farrell et al. 2002, model_z_disp=True), the same set-up: 0.023 of
+  // the steps above threshold at 20 m, 0.016 at 50 m, 90 encounters (issue 17).
+  // Our flow grid is upwinded and bilinear where pompy's is central and
+  // spline-interpolated, and one 600 s run of a 50 s-correlated meander
+  // scatters by about a third, so the band is a factor of 2.5 about pompy's
+  // figures; the flat plume (0.11 at 20 m) lies far outside it.
+  expect_within_factor(three_d_, {0.023, 0.016, 90.0, {}}, 2.5);
+}
+
+TEST_F(Centreline, FlatPlumeIsAsIntermittentAsPompysFlatOne) {
+  // pompy with model_z_disp=False, the same set-up: 0.109 at 20 m, 0.080 at
+  // 50 m, 243 encounters (issue 17); a band of a factor of 1.5.
+  expect_within_factor(flat_, {0.109, 0.080, 243.0, {}}, 1.5);
+}
+
+TEST_F(Centreline, VerticalDispersionDilutesTheCentrelineOnTheSameFlow) {
+  // A filament 10 s old (20 m downstream) has R = 0.105 m and is detectable
+  // within r_t = R (2 ln(peak / threshold))^(1/2) = 0.37 m of its centre; its
+  // depth offset is N(0, (0.2 sqrt(10))^2) = N(0, 0.63^2). Sampled at the
+  // source depth, the share of its horizontal detection disc that remains is
+  // E[(1 - dz^2 / r_t^2)+] = 0.30. Overlapping filaments and older ones
+  // (meanders) move this; on the same flow the ratio must lie near it.
+  for (std::size_t k = 0; k < flat_.per_seed_20m.size(); ++k) {
+    const double ratio = three_d_.per_seed_20m[k] / flat_.per_seed_20m[k];
+    EXPECT_GT(ratio, 0.2) << "seed " << k;
+    EXPECT_LT(ratio, 0.55) << "seed " << k;
+  }
 }
 
 TEST(PlumeModel, SameSeedGivesBitIdenticalStateOtherSeedDiffers) {

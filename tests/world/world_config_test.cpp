@@ -26,6 +26,22 @@ TEST(WorldConfig, PlumeParamsRoundTripThroughJson) {
   EXPECT_EQ(q.filaments.max_filaments, 1234u);
 }
 
+TEST(WorldConfig, DepthAndDispersionModeRoundTripThroughJson) {
+  PlumeParams p;
+  EXPECT_EQ(json(p).at("filaments").at("dispersion"), "3d");  // Farrell et al. 2002's model is 3-D
+  p.source_depth_m = 35.0;
+  p.filaments.dispersion = FilamentDispersion::k2d;
+  const json j = p;
+  EXPECT_EQ(j.at("source_depth_m"), 35.0);
+  EXPECT_EQ(j.at("filaments").at("dispersion"), "2d");
+  const PlumeParams q = j.get<PlumeParams>();
+  EXPECT_EQ(q.source_depth_m, 35.0);
+  EXPECT_EQ(q.filaments.dispersion, FilamentDispersion::k2d);
+  json bad = j;
+  bad["filaments"]["dispersion"] = "3D";
+  EXPECT_THROW(bad.get<PlumeParams>(), json::type_error);
+}
+
 TEST(WorldConfig, InstrumentParamsRoundTripThroughJson) {
   InstrumentParams p;
   p.threshold_per_cm3 = 250.0;

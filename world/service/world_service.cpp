@@ -60,7 +60,9 @@ void WorldService::on_announce(const msg::VehicleAnnounce& a) {
   }
   if (!master_.add_participant(id)) return;
   auto& slot = vehicles_[id];
-  slot.instrument = std::make_unique<Instrument>(config_.instrument, instrument_seed_for(config_.run_seed, id));
+  const auto depth = config_.vehicle_depth_m.find(id);
+  slot.instrument = std::make_unique<Instrument>(config_.instrument, instrument_seed_for(config_.run_seed, id),
+                                                 depth == config_.vehicle_depth_m.end() ? std::nullopt : depth->second);
   const auto n = static_cast<std::size_t>(config_.steps_per_period);
   slot.track_m.reserve(n);
   slot.samples.resize(n);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct WorldServiceConfig {
   double t_max_s = 1000.0;     // mission time limit after the spin-up
   int steps_per_period = 10;   // world steps per control period
   std::size_t expected_vehicles = 1;
+  std::map<std::string, std::optional<double>> vehicle_depth_m;  // instrument depth by id; absent or none: the source depth
   // Listeners that must see every reading from the start (the scorer). They
   // announce themselves with VehicleAnnounce.kind "observer" once they have
   // matched every writer they read; the run starts when all have, and the
