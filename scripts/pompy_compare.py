@@ -110,7 +110,7 @@ def ours_runs(build, mode, seeds, spin_up_s, horizon_s, downstream_m):
 
 def ours_step_cpu_s(build):
     exe = os.path.join(build, "bin", "bench_world")
-    cmd = [exe, "--benchmark_filter=^BM_WorldStep/1$", "--benchmark_format=json", "--benchmark_repetitions=3"]
+    cmd = [exe, "--benchmark_filter=^BM_WorldStep/1/", "--benchmark_format=json", "--benchmark_repetitions=3"]
     try:
         out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     except (OSError, subprocess.CalledProcessError) as e:
@@ -154,11 +154,11 @@ def main():
     for mode in modes:
         t0 = time.time()
         p = pompy_run(args.pompy, mode == "3d", args.pompy_seed, args.spin_up_s, args.horizon_s, downstream)
-        print("pompy %s: %.0f s wall" % (mode, time.time() - t0), file=sys.stderr)
+        # On stderr at once: a pompy run takes minutes, a later failure must not lose it.
+        print("pompy %s: %.0f s wall: %s" % (mode, time.time() - t0, json.dumps(p)), file=sys.stderr, flush=True)
         pompy_cpu.append(p["cpu_s_per_step"])
         ours = ours_runs(args.build, mode, seeds, args.spin_up_s, args.horizon_s, downstream)
         rows.append((mode, [p], ours))
-    step_s = ours_step_cpu_s(args.build)
 
     print("horizon %.0f s after a %.0f s spin-up; pompy seed %d, ours seeds %s\n" %
           (args.horizon_s, args.spin_up_s, args.pompy_seed, args.seeds))
@@ -173,6 +173,8 @@ def main():
                     cells.append(fmt_range([r["probes"][k][key] for r in runs], digits))
             cells.append(fmt_range([r["mean_filaments"] for r in runs], 0))
             print("| %s | %s | %s |" % (mode, name, " | ".join(cells)))
+    sys.stdout.flush()
+    step_s = ours_step_cpu_s(args.build)
     print("\nCPU time per step: pompy %s ms (%s), plume-swarm %.2f us (BM_WorldStep/1, 3d, best of 3); ratio %s" %
           (" / ".join("%.2f" % (c * 1e3) for c in pompy_cpu), " / ".join(modes), step_s * 1e6,
            " / ".join("%.0fx" % (c / step_s) for c in pompy_cpu)))
