@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "components/dds/dds_transport.h"
+#include "components/dds/security_properties.h"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
