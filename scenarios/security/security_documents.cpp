@@ -28,12 +28,12 @@ std::vector<std::string> published_topics(RoleKind kind) {
   switch (kind) {
     case RoleKind::kWorld:
       return with_ros2_names(
-          {topics::kRunInfo, topics::kSensorReading, topics::kRunStatus, topics::kPlumeSnapshot, topics::kClock});
+          {topics::kRunInfo.name, topics::kSensorReading.name, topics::kRunStatus.name, topics::kPlumeSnapshot.name, topics::kClock.name});
     case RoleKind::kVehicle:
       return with_ros2_names(
-          {topics::kVehicleAnnounce, topics::kVehicleState, topics::kLcdpEvent, topics::kSourceDeclaration});
+          {topics::kVehicleAnnounce.name, topics::kVehicleState.name, topics::kLcdpEvent.name, topics::kSourceDeclaration.name});
     case RoleKind::kObserver:
-      return with_ros2_names({topics::kVehicleAnnounce});
+      return with_ros2_names({topics::kVehicleAnnounce.name});
   }
   return {};
 }

@@ -41,33 +41,30 @@ void expect_every_sample_passes(const Scenario& s) {
   Tap tap;
   for (const auto& v : s.vehicles) tap.known.push_back({v.id, declarator_names(v)});
   const std::string run_id = run_id_for(s, 0);
-  auto info_in = bus.subscribe<msg::RunInfo>(
-      topics::kRunInfo,
-      [&](const msg::RunInfo& i) {
-        tap.note("RunInfo", world::check_run_info(i, run_id));
-        tap.limits = world::sample_limits(i, tap.known);
-      },
-      components::TopicQos::latched());
-  auto announce_in = bus.subscribe<msg::VehicleAnnounce>(topics::kVehicleAnnounce, [&](const msg::VehicleAnnounce& a) {
+  auto info_in = bus.subscribe(topics::kRunInfo, [&](const msg::RunInfo& i) {
+    tap.note("RunInfo", world::check_run_info(i, run_id));
+    tap.limits = world::sample_limits(i, tap.known);
+  });
+  auto announce_in = bus.subscribe(topics::kVehicleAnnounce, [&](const msg::VehicleAnnounce& a) {
     if (tap.limits) tap.note("VehicleAnnounce", world::check_vehicle_announce(a, *tap.limits));
   });
-  auto reading_in = bus.subscribe<msg::SensorReading>(topics::kSensorReading, [&](const msg::SensorReading& r) {
+  auto reading_in = bus.subscribe(topics::kSensorReading, [&](const msg::SensorReading& r) {
     tap.asked[r.vehicle_id().to_string()] = r.period();
     tap.note("SensorReading", world::check_sensor_reading(r, *tap.limits));
   });
-  auto state_in = bus.subscribe<msg::VehicleState>(topics::kVehicleState, [&](const msg::VehicleState& v) {
+  auto state_in = bus.subscribe(topics::kVehicleState, [&](const msg::VehicleState& v) {
     world::Reason r = world::check_vehicle_state(v, *tap.limits);
     if (!r) r = world::check_answer_period(v, tap.asked[v.vehicle_id().to_string()]);
     tap.note("VehicleState", r);
   });
-  auto lcdp_in = bus.subscribe<msg::LcdpEvent>(topics::kLcdpEvent, [&](const msg::LcdpEvent& e) {
+  auto lcdp_in = bus.subscribe(topics::kLcdpEvent, [&](const msg::LcdpEvent& e) {
     tap.note("LcdpEvent", world::check_lcdp_event(e, *tap.limits));
   });
   auto declaration_in =
-      bus.subscribe<msg::SourceDeclaration>(topics::kSourceDeclaration, [&](const msg::SourceDeclaration& d) {
+      bus.subscribe(topics::kSourceDeclaration, [&](const msg::SourceDeclaration& d) {
         tap.note("SourceDeclaration", world::check_source_declaration(d, *tap.limits));
       });
-  auto status_in = bus.subscribe<msg::RunStatus>(topics::kRunStatus, [&](const msg::RunStatus& st) {
+  auto status_in = bus.subscribe(topics::kRunStatus, [&](const msg::RunStatus& st) {
     if (tap.limits) tap.note("RunStatus", world::check_run_status(st, *tap.limits));
   });
   BusRunOptions o;

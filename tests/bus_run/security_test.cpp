@@ -73,7 +73,7 @@ std::string read_file(const fs::path& p) {
 // The lines runs.jsonl would hold for this result.
 std::string scored_lines(const Scenario& s, const RunResult& r) {
   std::string out;
-  for (const auto& score : score_run(scoring_params(s), r)) out += score_to_json_line(score) + "\n";
+  for (const auto& score : score_run(scoring_params(s), r)) out += score_to_json_line(score, LineIdentity{}) + "\n";
   return out;
 }
 

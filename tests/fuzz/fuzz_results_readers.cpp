@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     switch (data[0] % 4) {
       case 0:
-        (void)score_to_json_line(score_from_json_line(text));
+        (void)score_to_json_line(score_from_json_line(text), LineIdentity{});
         break;
       case 1:
         write_scratch(text);

@@ -137,7 +137,7 @@ TEST(Summary, CountsEveryOutcomeAndBinAndAveragesSuccessesOnly) {
   EXPECT_DOUBLE_EQ(*m.mean_dy_m, (0.0 + 0.0 - 10.0 + 0.5) / 4);
   EXPECT_DOUBLE_EQ(*m.mean_error_m, (2.0 + 5.0 + 10.0 + 0.5) / 4);
   EXPECT_DOUBLE_EQ(*m.mean_t_from_home_s, (300.0 + 400.0 + 500.0 + 250.0) / 4);
-  EXPECT_DOUBLE_EQ(*m.mean_t_d_s, (200.0 + 300.0 + 300.0) / 3);
+  EXPECT_DOUBLE_EQ(*m.mean_time_to_declare_s, (200.0 + 300.0 + 300.0) / 3);
 }
 
 TEST(Summary, NoSuccessesGiveNullMeans) {
@@ -145,7 +145,7 @@ TEST(Summary, NoSuccessesGiveNullMeans) {
   s.outcome = Outcome::kOverTime;
   const Summary m = summarize({&s});
   EXPECT_EQ(m.runs, 1u);
-  EXPECT_FALSE(m.mean_dx_m || m.mean_error_m || m.mean_t_from_home_s || m.mean_t_d_s);
+  EXPECT_FALSE(m.mean_dx_m || m.mean_error_m || m.mean_t_from_home_s || m.mean_time_to_declare_s);
   EXPECT_DOUBLE_EQ(m.success_rate, 0.0);
 }
 
