@@ -92,6 +92,8 @@ void validate(const AgentParams& p) {
       {"reacquire_plume.leaf_length_m", p.reacquire_plume.leaf_length_m, 2.0, 100.0},
       {"reacquire_plume.leaf_half_width_rad", p.reacquire_plume.leaf_half_width_rad, 0.0, kPi / 4},
       {"reacquire_plume.leaf_axis_from_upflow_rad", p.reacquire_plume.leaf_axis_from_upflow_rad, 0.0, kPi / 2},
+      {"reacquire_plume.down_leaf_length_m", p.reacquire_plume.down_leaf_length_m, 2.0, 100.0},
+      {"reacquire_plume.down_leaf_half_width_rad", p.reacquire_plume.down_leaf_half_width_rad, 0.0, kPi / 4},
       {"reacquire_plume.capture_radius_m", p.reacquire_plume.capture_radius_m, 0.1, 20.0},
       {"reacquire_plume.repetitions", double(p.reacquire_plume.repetitions), 1.0, 20.0},
       {"return_home.speed_mps", p.return_home.speed_mps, 0.25, 2.0},
