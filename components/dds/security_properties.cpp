@@ -1,6 +1,7 @@
 #include "components/dds/security_properties.h"
 
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
+#include "components/dds/openssl_owned.h"
 #include <openssl/bio.h>
 #include <openssl/crypto.h>
 #include <openssl/err.h>
@@ -19,15 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Free {
-  void operator()(BIO* p) const { BIO_free_all(p); }
-  void operator()(X509* p) const { X509_free(p); }
-  void operator()(X509_STORE* p) const { X509_STORE_free(p); }
-  void operator()(X509_STORE_CTX* p) const { X509_STORE_CTX_free(p); }
-  void operator()(PKCS7* p) const { PKCS7_free(p); }
-};
 template <class T>
-using Owned = std::unique_ptr<T, Free>;
+using Owned = OpenSslOwned<T>;
 
 std::string openssl_reason() {
   std::string reason;

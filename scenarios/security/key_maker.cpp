@@ -1,6 +1,7 @@
 #include "scenarios/security/key_maker.h"
 
 #include <fcntl.h>
+#include "components/dds/openssl_owned.h"
 #include <openssl/bio.h>
 #include <openssl/bn.h>
 #include <openssl/err.h>
@@ -23,15 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Free {
-  void operator()(EVP_PKEY* p) const { EVP_PKEY_free(p); }
-  void operator()(X509* p) const { X509_free(p); }
-  void operator()(BIO* p) const { BIO_free_all(p); }
-  void operator()(PKCS7* p) const { PKCS7_free(p); }
-  void operator()(BIGNUM* p) const { BN_free(p); }
-};
 template <class T>
-using Owned = std::unique_ptr<T, Free>;
+using Owned = components::dds::OpenSslOwned<T>;
 
 [[noreturn]] void fail(const std::string& what) {
   std::string reason;
