@@ -59,8 +59,8 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
 
 Summary summarize(const std::vector<const Score*>& scores) {
   Summary m;
-  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0, sum_near = 0.0;
-  std::uint32_t n_td = 0, n_near = 0;
+  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0, sum_from_home = 0.0;
+  std::uint32_t n_td = 0, n_from_home = 0;
   for (const Score* s : scores) {
     ++m.runs;
     m.lcdps.add(s->lcdp_stats);
@@ -81,8 +81,8 @@ Summary summarize(const std::vector<const Score*>& scores) {
           ++n_td;
         }
         if (s->t_from_home_s) {
-          sum_near += *s->t_from_home_s;
-          ++n_near;
+          sum_from_home += *s->t_from_home_s;
+          ++n_from_home;
         }
         break;
       }
@@ -98,7 +98,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
     m.mean_error_m = sum_err / m.success;
   }
   if (n_td) m.mean_time_to_declare_s = sum_td / n_td;
-  if (n_near) m.mean_t_from_home_s = sum_near / n_near;
+  if (n_from_home) m.mean_t_from_home_s = sum_from_home / n_from_home;
   return m;
 }
 
