@@ -15,6 +15,11 @@ add_custom_command(
 add_library(plume_scenarios STATIC
   score.cpp
   scoring.cpp
+  confidence.cpp
+  expectations.cpp
+  sweep_grid.cpp
+  sweep_results.cpp
+  shard_from_environment.cpp
   lcdp_statistics.cpp
   swarm_scoring.cpp
   scenario.cpp
@@ -34,6 +39,8 @@ add_library(plume_scenarios STATIC
   progress.cpp
   batch_runner.cpp
   cli/scenario_commands.cpp
+  cli/expectation_verdict.cpp
+  cli/sweep_command.cpp
   ${schema_header}
 )
 target_include_directories(plume_scenarios PRIVATE ${CMAKE_BINARY_DIR}/generated)

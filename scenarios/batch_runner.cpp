@@ -43,10 +43,12 @@ json read_json_file(const fs::path& path) {
   }
 }
 
-// The scenario without its run count: a folder may be resumed with more runs.
+// The scenario without its run count and expectations: a folder may be
+// resumed with more runs, or judged by edited expectations.
 json identity_of(const Scenario& scenario) {
   json j = scenario_to_json(scenario);
   j.erase("runs");
+  j.erase("expect");
   return j;
 }
 

@@ -15,4 +15,11 @@ inline constexpr const char* kLock = "plume.lock";         // flock of the one w
 inline constexpr const char* kTempDir = "tmp";             // scratch files of runs under way
 inline constexpr const char* kTempSuffix = ".tmp";         // a file being replaced atomically
 
+// A sweep folder (plume sweep): its plan and results, and one ordinary
+// results folder per grid point under points/.
+inline constexpr const char* kSweep = "sweep.json";
+inline constexpr const char* kSweepTable = "sweep.md";
+inline constexpr const char* kSweepReport = "sweep.html";
+inline constexpr const char* kSweepPoints = "points";
+
 }  // namespace plume::scenarios::results_files

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include "plume_version.h"
 
@@ -11,6 +12,19 @@ namespace {
 
 nlohmann::ordered_json opt(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+// An interval is [lo, hi] (null when it is undefined: no runs, or fewer than
+// two values for a mean).
+nlohmann::ordered_json interval_json(const std::optional<Interval>& v) {
+  return v ? nlohmann::ordered_json::array({v->lo, v->hi}) : nlohmann::ordered_json(nullptr);
+}
+
+std::optional<Interval> get_interval(const nlohmann::json& j, const char* key) {
+  const auto& v = j.at(key);
+  if (v.is_null()) return std::nullopt;
+  if (!v.is_array() || v.size() != 2) throw std::runtime_error(std::string(key) + ": expected [lo, hi] or null");
+  return Interval{v[0].get<double>(), v[1].get<double>()};
 }
 
 std::optional<double> get_opt(const nlohmann::json& j, const char* key) {
@@ -60,17 +74,26 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
   j["runs"] = m.runs;
   j["success"] = m.success;
   j["success_rate"] = m.success_rate;
+  j["success_rate_ci95"] = interval_json(m.success_rate_ci95);
   j["spurious"] = m.spurious;
   j["over_time"] = m.over_time;
   j["lost"] = m.lost;
   j["mean_dx_m"] = opt(m.mean_dx_m);
+  j["mean_dx_m_ci95"] = interval_json(m.mean_dx_m_ci95);
   j["mean_dy_m"] = opt(m.mean_dy_m);
+  j["mean_dy_m_ci95"] = interval_json(m.mean_dy_m_ci95);
   j["mean_error_m"] = opt(m.mean_error_m);
+  j["mean_error_m_ci95"] = interval_json(m.mean_error_m_ci95);
   j["within_2m"] = m.within_2m;
+  j["within_2m_share_ci95"] = interval_json(m.within_2m_share_ci95);
   j["within_2_5m"] = m.within_2_5m;
+  j["within_2_5m_share_ci95"] = interval_json(m.within_2_5m_share_ci95);
   j["within_5_10m"] = m.within_5_10m;
+  j["within_5_10m_share_ci95"] = interval_json(m.within_5_10m_share_ci95);
   j["mean_time_to_declare_s"] = opt(m.mean_time_to_declare_s);
+  j["mean_time_to_declare_s_ci95"] = interval_json(m.mean_time_to_declare_s_ci95);
   j["mean_t_from_home_s"] = opt(m.mean_t_from_home_s);
+  j["mean_t_from_home_s_ci95"] = interval_json(m.mean_t_from_home_s_ci95);
   j["lcdp_statistics"] = lcdp_statistics_to_json(m.lcdps);
   return j;
 }
@@ -92,6 +115,15 @@ Summary summary_from_json(const nlohmann::json& j) {
   m.mean_time_to_declare_s = get_opt(j, "mean_time_to_declare_s");
   m.mean_t_from_home_s = get_opt(j, "mean_t_from_home_s");
   m.lcdps = lcdp_statistics_from_json(j.at("lcdp_statistics"));
+  m.success_rate_ci95 = get_interval(j, "success_rate_ci95");
+  m.within_2m_share_ci95 = get_interval(j, "within_2m_share_ci95");
+  m.within_2_5m_share_ci95 = get_interval(j, "within_2_5m_share_ci95");
+  m.within_5_10m_share_ci95 = get_interval(j, "within_5_10m_share_ci95");
+  m.mean_dx_m_ci95 = get_interval(j, "mean_dx_m_ci95");
+  m.mean_dy_m_ci95 = get_interval(j, "mean_dy_m_ci95");
+  m.mean_error_m_ci95 = get_interval(j, "mean_error_m_ci95");
+  m.mean_time_to_declare_s_ci95 = get_interval(j, "mean_time_to_declare_s_ci95");
+  m.mean_t_from_home_s_ci95 = get_interval(j, "mean_t_from_home_s_ci95");
   return m;
 }
 

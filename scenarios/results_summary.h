@@ -4,7 +4,9 @@
 // mean_dx_m, mean_dy_m, mean_error_m, within_2m, within_2_5m, within_5_10m,
 // mean_time_to_declare_s (T_D, the paper's time cost: from the first time
 // within 10 m of the source), mean_t_from_home_s (from leaving home), lcdp_statistics (contact origins of the LCDPs and
-// the distribution of the time between them) — plus the scenario name, master seed, runs, version
+// the distribution of the time between them), and beside each rate and mean
+// its 95 % interval as [lo, hi] (`<field>_ci95`; the bins' as
+// `within_*_share_ci95`, shares of the successes; confidence.h) — plus the scenario name, master seed, runs, version
 // and the batch's wall time. With several vehicles, "swarm": per group
 // (all_declarators, then each declarator) the SwarmSummary fields.
 

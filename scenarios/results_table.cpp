@@ -22,6 +22,23 @@ std::string count_of(std::uint32_t n, std::uint32_t of) {
   return s;
 }
 
+// A share with its 95 % interval, in percent: "36.26 % [33.31, 39.30]".
+std::string count_of(std::uint32_t n, std::uint32_t of, const std::optional<Interval>& ci) {
+  std::string s = std::to_string(n) + " of " + std::to_string(of);
+  if (!of) return s;
+  s += " (" + fmt("%.2f", 100.0 * n / of) + " %";
+  if (ci) s += " [" + fmt("%.2f", 100.0 * ci->lo) + ", " + fmt("%.2f", 100.0 * ci->hi) + "]";
+  return s + ")";
+}
+
+// A mean with its 95 % interval: "2.92 m [2.81, 3.03]".
+std::string mean_with_ci(const char* format, const std::optional<double>& v, const std::optional<Interval>& ci) {
+  if (!v) return "–";
+  std::string s = fmt(format, *v);
+  if (ci) s += " [" + fmt("%.2f", ci->lo) + ", " + fmt("%.2f", ci->hi) + "]";
+  return s;
+}
+
 std::string upper(std::string_view name) {
   std::string s(name);
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -61,13 +78,17 @@ std::string our_line(const std::string& label, const Summary& m) {
   std::string spurious = std::to_string(m.spurious) + " of " + std::to_string(m.runs) + " / " +
                          std::to_string(m.over_time) + " of " + std::to_string(m.runs);
   if (m.lost) spurious += " (lost: " + std::to_string(m.lost) + ")";
-  return "| " + label + " | " + count_of(m.success, m.runs) + " | " + spurious + " | Δx̄ = " +
-         opt_m(m.mean_dx_m) + ", Δȳ = " + opt_m(m.mean_dy_m) + "; mean \\|e\\| = " +
-         opt_m(m.mean_error_m) + " | " + count_of(m.within_2m, m.success) + " | " +
-         count_of(m.within_2_5m, m.success) + " | " + count_of(m.within_5_10m, m.success) +
-         " | T̄_D = " +
-         (m.mean_time_to_declare_s ? fmt("%.2f s", *m.mean_time_to_declare_s) : "–") +
-         (m.mean_t_from_home_s ? "; from leaving home " + fmt("%.2f s", *m.mean_t_from_home_s) : "") +
+  return "| " + label + " | " + count_of(m.success, m.runs, m.success_rate_ci95) + " | " + spurious +
+         " | Δx̄ = " + mean_with_ci("%.2f m", m.mean_dx_m, m.mean_dx_m_ci95) +
+         ", Δȳ = " + mean_with_ci("%.2f m", m.mean_dy_m, m.mean_dy_m_ci95) +
+         "; mean \\|e\\| = " + mean_with_ci("%.2f m", m.mean_error_m, m.mean_error_m_ci95) + " | " +
+         count_of(m.within_2m, m.success, m.within_2m_share_ci95) + " | " +
+         count_of(m.within_2_5m, m.success, m.within_2_5m_share_ci95) + " | " +
+         count_of(m.within_5_10m, m.success, m.within_5_10m_share_ci95) + " | T̄_D = " +
+         mean_with_ci("%.2f s", m.mean_time_to_declare_s, m.mean_time_to_declare_s_ci95) +
+         (m.mean_t_from_home_s
+              ? "; from leaving home " + mean_with_ci("%.2f s", m.mean_t_from_home_s, m.mean_t_from_home_s_ci95)
+              : "") +
          " |\n";
 }
 
@@ -124,7 +145,8 @@ std::string table_markdown(const GroupedSummary& grouped, const TableInfo& info)
           std::to_string(info.batch.shard_count) + ")";
   }
   md += ". Paper rows are W. Li's Table I (1000 runs); percentages of the error bins are of the "
-        "successful declarations.\n\n";
+        "successful declarations. Brackets: 95 % confidence intervals of ours (Wilson score for rates and "
+        "shares, Student t for means).\n\n";
   md += kHeader;
   for (const auto& [name, m] : grouped.by_declarator) {
     if (const PaperTable1Row* p = paper_row(name)) md += paper_line(*p);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "scenarios/expectations.h"
 #include "scenarios/scoring.h"
 #include "vehicles/agent_params.h"
 #include "world/plume_params.h"
@@ -39,6 +40,7 @@ struct Scenario {
   MissionParams mission;
   std::uint32_t runs = 1000;               // Monte-Carlo runs, in [1, 1e7]
   std::uint64_t master_seed = 20080601;    // run i uses derive_seed(master_seed, i)
+  std::vector<Expectation> expect;         // checked after the batch (expectations.h); not part of its identity
 };
 
 // World steps per control period (control_period_s / dt_s, rounded) and in

@@ -11,6 +11,7 @@ std::string scenario_digest(const Scenario& scenario) {
   nlohmann::json j = scenario_to_json(scenario);
   j.erase("runs");
   j.erase("master_seed");
+  j.erase("expect");  // what a batch is judged by does not change its runs
   // nlohmann::json keeps object keys sorted, so equal scenarios dump equally.
   const std::string text = j.dump();
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis

@@ -1,5 +1,7 @@
 #include "scenarios/scenario_loader.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -204,6 +206,17 @@ Scenario scenario_from_json(json doc, const std::string& source) {
                             " steps)"));
   }
   for (const SchemaProblem& p : work_limit_problems(s)) errors.push_back(at(source, p.pointer, p.message));
+  if (doc.contains("expect")) {
+    std::vector<std::string> declarators;
+    for (const VehicleSpec& v : s.vehicles) {
+      for (const std::string& name : declarator_names(v)) {
+        if (std::find(declarators.begin(), declarators.end(), name) == declarators.end()) declarators.push_back(name);
+      }
+    }
+    std::vector<SchemaProblem> problems;
+    s.expect = expectations_from_json(doc.at("expect"), declarators, s.vehicles.size() > 1, problems);
+    for (const SchemaProblem& p : problems) errors.push_back(at(source, p.pointer, p.message));
+  }
   if (errors.empty()) {
     try {
       world::validate(s.world);
@@ -247,6 +260,7 @@ json scenario_to_json(const Scenario& s) {
                   {"control_period_s", s.mission.control_period_s}};
   j["runs"] = s.runs;
   j["master_seed"] = s.master_seed;
+  if (!s.expect.empty()) j["expect"] = expectations_to_json(s.expect);
   return j;
 }
 

@@ -118,6 +118,8 @@ const json* JsonSchema::node_at(const std::string& pointer) const {
       n = &resolve(n->at("properties").at(token));
     } else if (n->contains("items") && n->at("items").is_object()) {
       n = &resolve(n->at("items"));
+    } else if (n->contains("additionalProperties") && n->at("additionalProperties").is_object()) {
+      n = &resolve(n->at("additionalProperties"));  // a map's values (the expect block's metrics)
     } else {
       return nullptr;
     }

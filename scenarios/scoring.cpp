@@ -59,31 +59,24 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
 
 Summary summarize(const std::vector<const Score*>& scores) {
   Summary m;
-  double sum_dx = 0.0, sum_dy = 0.0, sum_err = 0.0, sum_td = 0.0, sum_from_home = 0.0;
-  std::uint32_t n_td = 0, n_from_home = 0;
+  MeanAccumulator dx, dy, err, td, from_home;
   for (const Score* s : scores) {
     ++m.runs;
     m.lcdps.add(s->lcdp_stats);
     switch (s->outcome) {
       case Outcome::kSuccess: {
         ++m.success;
-        sum_dx += *s->dx_m;
-        sum_dy += *s->dy_m;
-        sum_err += *s->error_m;
+        dx.add(*s->dx_m);
+        dy.add(*s->dy_m);
+        err.add(*s->error_m);
         switch (error_bin(*s->error_m)) {
           case ErrorBin::kWithin2m: ++m.within_2m; break;
           case ErrorBin::kWithin2To5m: ++m.within_2_5m; break;
           case ErrorBin::kWithin5To10m: ++m.within_5_10m; break;
           case ErrorBin::kBeyond10m: break;  // only with a success radius above 10 m
         }
-        if (s->t_d_s) {
-          sum_td += *s->t_d_s;
-          ++n_td;
-        }
-        if (s->t_from_home_s) {
-          sum_from_home += *s->t_from_home_s;
-          ++n_from_home;
-        }
+        if (s->t_d_s) td.add(*s->t_d_s);
+        if (s->t_from_home_s) from_home.add(*s->t_from_home_s);
         break;
       }
       case Outcome::kSpurious: ++m.spurious; break;
@@ -92,13 +85,20 @@ Summary summarize(const std::vector<const Score*>& scores) {
     }
   }
   m.success_rate = m.runs ? static_cast<double>(m.success) / m.runs : 0.0;
-  if (m.success) {
-    m.mean_dx_m = sum_dx / m.success;
-    m.mean_dy_m = sum_dy / m.success;
-    m.mean_error_m = sum_err / m.success;
-  }
-  if (n_td) m.mean_time_to_declare_s = sum_td / n_td;
-  if (n_from_home) m.mean_t_from_home_s = sum_from_home / n_from_home;
+  m.mean_dx_m = dx.mean();
+  m.mean_dy_m = dy.mean();
+  m.mean_error_m = err.mean();
+  m.mean_time_to_declare_s = td.mean();
+  m.mean_t_from_home_s = from_home.mean();
+  m.success_rate_ci95 = wilson_interval(m.success, m.runs);
+  m.within_2m_share_ci95 = wilson_interval(m.within_2m, m.success);
+  m.within_2_5m_share_ci95 = wilson_interval(m.within_2_5m, m.success);
+  m.within_5_10m_share_ci95 = wilson_interval(m.within_5_10m, m.success);
+  m.mean_dx_m_ci95 = dx.interval();
+  m.mean_dy_m_ci95 = dy.interval();
+  m.mean_error_m_ci95 = err.interval();
+  m.mean_time_to_declare_s_ci95 = td.interval();
+  m.mean_t_from_home_s_ci95 = from_home.interval();
   return m;
 }
 

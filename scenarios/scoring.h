@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenarios/confidence.h"
 #include "scenarios/lcdp_statistics.h"
 #include "scenarios/run_result.h"
 #include "scenarios/score.h"
@@ -93,6 +94,12 @@ struct Summary {
   std::optional<double> mean_time_to_declare_s;  // T̄_D (paper, section IV: from first within 10 m), over successes that had come that close
   std::optional<double> mean_t_from_home_s;      // declaration time from leaving home, over successes
   LcdpStatistics lcdps;                          // summed over every score (not only successes)
+  // 95 % intervals (confidence.h): Wilson for the success rate (of runs) and
+  // the bins' shares (of successes), Student t for every mean.
+  std::optional<Interval> success_rate_ci95;
+  std::optional<Interval> within_2m_share_ci95, within_2_5m_share_ci95, within_5_10m_share_ci95;
+  std::optional<Interval> mean_dx_m_ci95, mean_dy_m_ci95, mean_error_m_ci95;
+  std::optional<Interval> mean_time_to_declare_s_ci95, mean_t_from_home_s_ci95;
 };
 
 Summary summarize(const std::vector<const Score*>& scores);

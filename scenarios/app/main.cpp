@@ -15,6 +15,7 @@
 #include "scenarios/bus_run/process_commands.h"
 #include "scenarios/bus_run/process_batch.h"
 #include "scenarios/cli/scenario_commands.h"
+#include "scenarios/cli/sweep_command.h"
 #include "scenarios/report/report.h"
 #include "scenarios/batch_error.h"
 #include "scenarios/results_files.h"
@@ -54,6 +55,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   ps::register_subcommands(bus_choices(), write_report);  // run, validate, merge (scenarios)
+  ps::register_sweep_subcommand(bus_choices(), write_report, [](const std::filesystem::path& dir) {
+    ps::report::write_sweep_report(dir);
+    std::printf("report: %s\n", (dir / ps::results_files::kSweepReport).c_str());
+  });  // sweep (scenarios)
   ps::report::register_subcommands();                     // report (scenarios/report)
   ps::register_world_subcommand();                        // world: the world service alone
   ps::register_vehicle_subcommand();                      // vehicle: one vehicle component alone

@@ -15,6 +15,9 @@
 
 #include "components/cli/subcommand_registry.h"
 #include "scenarios/batch_runner.h"
+#include "scenarios/cli/expectation_verdict.h"
+#include "scenarios/results_files.h"
+#include "scenarios/shard_from_environment.h"
 #include "scenarios/scenario_loader.h"
 
 namespace plume::scenarios {
@@ -62,6 +65,8 @@ struct RunArgs {
   std::string bus;
   std::uint32_t domain_base = 100;
   std::string security;
+  std::string junit;
+  std::optional<std::uint32_t> shard_count;
 };
 
 int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatch& after_batch) {
@@ -71,7 +76,15 @@ int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatc
     if (a.seed) s.master_seed = *a.seed;
     BatchOptions o;
     o.jobs = a.jobs;
-    if (!a.shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+    if (a.shard == "auto") {
+      std::tie(o.shard_index, o.shard_count) = shard_from_environment(process_environment(), a.shard_count);
+    } else if (!a.shard.empty()) {
+      std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+    }
+    if (a.shard_count && a.shard != "auto") throw BatchError("--shard-count goes with --shard auto");
+    if (o.shard_count > 1 && !a.junit.empty()) {
+      throw BatchError("--junit: a shard is judged after plume merge; pass --junit to plume merge");
+    }
     o.out_dir = a.out.empty() ? fs::path("results") / (s.name + "-" + utc_stamp()) : fs::path(a.out);
     o.trace_runs = a.trace;
     o.progress = a.quiet ? Progress::Style::kOff : Progress::Style::kAuto;
@@ -82,7 +95,11 @@ int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatc
     }
     print_summary(o.out_dir, r);
     if (after_batch) after_batch(o.out_dir);
-    return 0;
+    if (o.shard_count > 1) {
+      if (!s.expect.empty()) std::printf("expectations: judged after plume merge (this folder holds one shard)\n");
+      return 0;
+    }
+    return judge_expectations(s, o.out_dir, a.junit);
   });
 }
 
@@ -101,7 +118,8 @@ int validate_command(const std::vector<std::string>& files) {
   return status;
 }
 
-int merge_command(const std::vector<std::string>& dirs, const std::string& out, const AfterBatch& after_batch) {
+int merge_command(const std::vector<std::string>& dirs, const std::string& out, const std::string& junit,
+                  const AfterBatch& after_batch) {
   return run_reporting_errors([&] {
     std::vector<fs::path> paths(dirs.begin(), dirs.end());
     fs::path out_dir = out;
@@ -113,7 +131,7 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out, 
     std::printf("merged %zu shards, %u runs\n", paths.size(), r.runs_resumed);
     print_summary(out_dir, r);
     if (after_batch) after_batch(out_dir);
-    return 0;
+    return judge_expectations(load_scenario_file(out_dir / results_files::kScenario), out_dir, junit);
   });
 }
 
@@ -132,7 +150,12 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
         ->check(CLI::Range(1u, 1024u));
     sub->add_option("--out,-o", args->out, "Results folder (default results/<scenario>-<UTC time>/); "
                                            "an existing folder is resumed");
-    sub->add_option("--shard", args->shard, "Run only shard I of N (I/N, 0 <= I < N): runs i with i % N == I");
+    sub->add_option("--shard", args->shard,
+                    "Run only shard I of N (I/N, 0 <= I < N): runs i with i % N == I; \"auto\": I/N from a Slurm "
+                    "job array or a Kubernetes Indexed Job (docs/cluster.md)");
+    sub->add_option("--shard-count", args->shard_count,
+                    "With --shard auto in a Kubernetes Indexed Job: the number of shards (the Job's completions)")
+        ->check(CLI::Range(1u, 1000000u));
     sub->add_option("--trace", args->trace, "Write trajectories (CSV) of the first K runs");
     sub->add_flag("--quiet,-q", args->quiet, "No progress on stderr");
     sub->add_option("--domain-base", args->domain_base,
@@ -148,6 +171,9 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
         ->check(CLI::IsMember(names));
     sub->add_option("--security", args->security,
                     "DDS Security credentials folder (from plume keys); with --bus dds");
+    sub->add_option("--junit", args->junit,
+                    "Write the verdicts of the scenario's expectations as JUnit XML to this file "
+                    "(exit status 4 when one fails)");
     return [args, buses, after_batch] {
       for (const auto& b : buses)
         if (b.first == args->bus) return run_command(*args, b.second, after_batch);
@@ -163,10 +189,12 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
   cli::register_subcommand("merge", [after_batch](CLI::App& app) -> std::function<int()> {
     auto dirs = std::make_shared<std::vector<std::string>>();
     auto out = std::make_shared<std::string>();
+    auto junit = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand("merge", "Join the results folders of a sharded batch");
     sub->add_option("dirs", *dirs, "Shard folders (from plume run --shard I/N)")->required();
     sub->add_option("--out,-o", *out, "Merged folder (default results/<scenario>-merged-<UTC time>/)");
-    return [dirs, out, after_batch] { return merge_command(*dirs, *out, after_batch); };
+    sub->add_option("--junit", *junit, "Write the verdicts of the scenario's expectations as JUnit XML to this file");
+    return [dirs, out, junit, after_batch] { return merge_command(*dirs, *out, *junit, after_batch); };
   });
 }
 

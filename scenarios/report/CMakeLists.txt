@@ -23,7 +23,10 @@ add_library(plume_report STATIC
   table_section.cpp
   parameters_section.cpp
   mission_section.cpp
+  page_parts.cpp
   report_page.cpp
+  figure_sweep.cpp
+  sweep_page.cpp
   report_command.cpp
 )
 target_link_libraries(plume_report

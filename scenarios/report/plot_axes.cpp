@@ -70,10 +70,14 @@ void Axes::draw_background(SvgWriter& svg) const {
 
 void Axes::draw_frame(SvgWriter& svg) const {
   svg.rect(rect_.left, rect_.top, rect_.width, rect_.height, kFrame);
-  const int xd = decimals_for_step(nice_step(x_spec_.lo, x_spec_.hi, x_spec_.target_ticks));
-  for (double t : nice_ticks(x_spec_.lo, x_spec_.hi, x_spec_.target_ticks)) {
+  std::vector<std::pair<double, std::string>> x_ticks = x_spec_.labelled_ticks;
+  if (x_ticks.empty()) {
+    const int xd = decimals_for_step(nice_step(x_spec_.lo, x_spec_.hi, x_spec_.target_ticks));
+    for (double t : nice_ticks(x_spec_.lo, x_spec_.hi, x_spec_.target_ticks)) x_ticks.emplace_back(t, fixed(t, xd));
+  }
+  for (const auto& [t, text] : x_ticks) {
     svg.line({x_(t), rect_.bottom()}, {x_(t), rect_.bottom() + 4.0}, kFrame);
-    svg.text({x_(t), rect_.bottom() + 16.0}, fixed(t, xd), kTickText);
+    svg.text({x_(t), rect_.bottom() + 16.0}, text, kTickText);
   }
   const int yd = decimals_for_step(nice_step(y_spec_.lo, y_spec_.hi, y_spec_.target_ticks));
   TextStyle ytick = kTickText;

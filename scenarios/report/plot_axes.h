@@ -4,6 +4,7 @@
 // axis labels drawn around a plot's data area.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenarios/report/svg_writer.h"
@@ -32,6 +33,8 @@ struct AxisSpec {
   std::string label;  // with the unit, e.g. "x (m)"
   double lo = 0.0, hi = 1.0;
   int target_ticks = 6;
+  // Ticks with their own labels (a categorical axis); empty = nice ticks.
+  std::vector<std::pair<double, std::string>> labelled_ticks = {};
 };
 
 // The data area of a plot inside its SVG, pixels.

@@ -16,6 +16,10 @@ void write_report(const std::filesystem::path& results_dir);
 // The page write_report() writes (for tests).
 std::string report_html(const std::filesystem::path& results_dir);
 
+// Writes sweep_dir/sweep.html (plume sweep's folder: sweep.json and points/).
+void write_sweep_report(const std::filesystem::path& sweep_dir);
+std::string sweep_report_html(const std::filesystem::path& sweep_dir);
+
 // Adds `plume report DIR` to the plume host (scenarios/app): exit 0 with
 // the page's path, 2 with a message on a bad folder.
 void register_subcommands();

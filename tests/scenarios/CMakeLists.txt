@@ -1,5 +1,9 @@
 add_executable(scenarios_tests
   scoring_test.cpp
+  confidence_test.cpp
+  expectations_test.cpp
+  shard_from_environment_test.cpp
+  sweep_test.cpp
   lcdp_statistics_test.cpp
   swarm_scoring_test.cpp
   results_runs_test.cpp
