@@ -33,3 +33,25 @@ target_compile_definitions(integrity_tests PRIVATE
   PLUME_HOST="$<TARGET_FILE:plume>")
 add_dependencies(integrity_tests plume)
 gtest_discover_tests(integrity_tests PROPERTIES TIMEOUT 300)
+
+# Automated scenario tests: shipped scenario files whose `expect` blocks CI
+# checks, as a user would set them up (scenarios/README.md, "Expectations").
+# Each starts from an empty folder (a stale one would be resumed) and leaves
+# its JUnit verdicts in build/junit/. NAME:FILE:RUNS (RUNS 0 = the file's own).
+set(plume_scenario_checks "smoke:smoke.json:0")
+foreach(check ${plume_scenario_checks})
+  string(REPLACE ":" ";" parts "${check}")
+  list(GET parts 0 check_name)
+  list(GET parts 1 check_file)
+  list(GET parts 2 check_runs)
+  set(runs_option "")
+  if(NOT check_runs STREQUAL "0")
+    set(runs_option "--runs ${check_runs}")
+  endif()
+  add_test(NAME ScenarioExpectations.${check_name}
+           COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$(dirname \"$3\")\" && exec \"$0\" run \"$2\" $4 --jobs 2 -q --out \"$1\" --junit \"$3\""
+                   $<TARGET_FILE:plume> ${CMAKE_BINARY_DIR}/scenario_checks/${check_name}
+                   ${PROJECT_SOURCE_DIR}/scenarios/${check_file} ${CMAKE_BINARY_DIR}/junit/${check_name}.xml
+                   "${runs_option}")
+  set_tests_properties(ScenarioExpectations.${check_name} PROPERTIES TIMEOUT 900)
+endforeach()
