@@ -68,6 +68,15 @@ std::string bar_chart_svg(const BarChartSpec& spec) {
       const double x = first + bar_px * static_cast<double>(s);
       const double y = axes.y()(std::min(v, y_max));
       svg.rect(x + 1.0, y, bar_px - 2.0, rect.bottom() - y, bar_paint(series).with_class("bar"));
+      if (c < series.intervals.size() && series.intervals[c]) {
+        const double mid = x + 0.5 * bar_px;
+        const double lo = axes.y()(std::clamp(series.intervals[c]->lo, 0.0, y_max));
+        const double hi = axes.y()(std::clamp(series.intervals[c]->hi, 0.0, y_max));
+        const Paint whisker = Paint().with_stroke("#222", 1.0).with_class("interval");
+        svg.line({mid, lo}, {mid, hi}, whisker);
+        svg.line({mid - 3.0, lo}, {mid + 3.0, lo}, whisker);
+        svg.line({mid - 3.0, hi}, {mid + 3.0, hi}, whisker);
+      }
       if (spec.show_values && (spec.label_zeros || v != 0.0)) {
         const std::string label = c < series.value_labels.size() ? series.value_labels[c]
                                                                  : fixed(v, spec.value_decimals);

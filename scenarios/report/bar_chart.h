@@ -9,6 +9,8 @@
 
 #include "scenarios/report/markers.h"
 
+#include "scenarios/confidence.h"
+
 namespace plume::scenarios::report {
 
 struct BarSeries {
@@ -18,6 +20,9 @@ struct BarSeries {
   bool outlined = false;        // hollow bar (e.g. the paper's figures beside ours)
   // Printed above each bar; empty = the value with BarChartSpec::value_decimals.
   std::vector<std::string> value_labels;
+  // 95 % interval of each bar, in the bars' units, drawn as a whisker; empty
+  // or none = no whisker.
+  std::vector<std::optional<Interval>> intervals = {};
 };
 
 struct BarChartSpec {

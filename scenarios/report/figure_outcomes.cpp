@@ -19,7 +19,7 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
   bool any_lost = false;
   for (const auto& [name, m] : by_declarator) any_lost = any_lost || m.lost > 0;
   BarChartSpec spec;
-  spec.title = "Outcomes per declarator";
+  spec.title = "Outcomes per declarator (whiskers: 95 % Wilson intervals of ours)";
   spec.categories = {"success", "spurious declaration", "over time"};
   if (any_lost) spec.categories.push_back("lost");
   spec.x_label = "outcome";
@@ -30,10 +30,12 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
     const double runs = m.runs;
     BarSeries ours{declarator_display_name(name) + " (ours, " + std::to_string(m.runs) + " runs)",
                    declarator_colour(name), {}, false, {}};
-    for (const double n : {double(m.success), double(m.spurious), double(m.over_time), double(m.lost)}) {
+    for (const std::uint32_t n : {m.success, m.spurious, m.over_time, m.lost}) {
       if (ours.values.size() == spec.categories.size()) break;
       ours.values.push_back(pct(n, runs));
       ours.value_labels.push_back(pct_label(n, runs));
+      const std::optional<Interval> ci = wilson_interval(n, m.runs);
+      ours.intervals.push_back(ci ? std::optional<Interval>(Interval{100.0 * ci->lo, 100.0 * ci->hi}) : std::nullopt);
     }
     spec.series.push_back(std::move(ours));
     for (const PaperTable1Row& p : kPaperTable1) {

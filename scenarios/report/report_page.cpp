@@ -94,7 +94,10 @@ std::string distributions_html(const ResultsFolder& f) {
   std::string means;
   for (const auto& [name, m] : f.summary.by_declarator) {
     means += (means.empty() ? "" : "; ") + escape_xml(declarator_display_name(name)) + " ours " +
-             (m.mean_time_to_declare_s ? fixed(*m.mean_time_to_declare_s, 2) + " s" : std::string("–"));
+             (m.mean_time_to_declare_s ? fixed(*m.mean_time_to_declare_s, 2) + " s" : std::string("–")) +
+             (m.mean_time_to_declare_s_ci95 ? " [" + fixed(m.mean_time_to_declare_s_ci95->lo, 1) + ", " +
+                                                  fixed(m.mean_time_to_declare_s_ci95->hi, 1) + "] (95 % interval)"
+                                            : std::string());
     if (const PaperTable1Row* p = paper_row(name)) means += ", paper " + fixed(p->mean_time_to_declare_s, 2) + " s";
   }
   html += figure(bar_chart_svg(time_histogram_spec(f.scores, declarators)),
@@ -136,16 +139,17 @@ std::string report_html(const std::filesystem::path& results_dir) {
                   "<div class=\"figrow\">" +
                       figure(bar_chart_svg(outcomes_spec(f.summary.by_declarator)),
                              "Share of runs per outcome: success (declared within 10 m by T_max), spurious "
-                             "declaration (farther), over time (no declaration by T_max); the paper's Table I "
-                             "shares as dashed outlines.") +
+                             "declaration (farther), over time (no declaration by T_max); whiskers: 95 % Wilson "
+                             "intervals of ours; the paper's Table I shares as dashed outlines.") +
                       "</div>\n");
   if (several_vehicles) {
     html += section("vehicles", "Vehicles compared",
                     "<div class=\"figrow\">" +
                         figure(bar_chart_svg(vehicles_success_spec(f.summary.by_vehicle)),
-                               "Success rate of each vehicle per declarator.") +
+                               "Success rate of each vehicle per declarator; whiskers: 95 % Wilson intervals.") +
                         figure(bar_chart_svg(vehicles_error_spec(f.summary.by_vehicle)),
-                               "Mean declaration error of each vehicle's successful declarations.") +
+                               "Mean declaration error of each vehicle's successful declarations; whiskers: 95 % "
+                               "Student t intervals.") +
                         "</div>\n");
   }
   html += section("parameters", "Scenario parameters",

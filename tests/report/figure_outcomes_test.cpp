@@ -29,6 +29,12 @@ TEST(OutcomesFigure, SharesOfRunsBesideThePapersTableI) {
   EXPECT_EQ(spec.series[1].values, (std::vector<double>{98.0, 0.6, 1.4}));  // 980, 6, 14 of 1000
   EXPECT_EQ(spec.series[3].values, (std::vector<double>{98.4, 1.0, 0.6}));  // 984, 10, 6 of 1000
   EXPECT_EQ(spec.series[1].value_labels[0], "98.0");
+  // Ours carry 95 % Wilson whiskers (18 of 20: [69.9, 97.2] %); the paper's bars do not.
+  ASSERT_EQ(spec.series[0].intervals.size(), 3u);
+  EXPECT_NEAR(spec.series[0].intervals[0]->lo, 69.90, 0.05);
+  EXPECT_NEAR(spec.series[0].intervals[0]->hi, 97.21, 0.05);
+  EXPECT_TRUE(spec.series[1].intervals.empty());
+  EXPECT_NE(bar_chart_svg(spec).find("class=\"interval\""), std::string::npos);
 }
 
 TEST(OutcomesFigure, LostAppearsOnlyWhenAVehicleWasLostAndOthersHaveNoPaperRow) {
