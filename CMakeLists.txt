@@ -50,10 +50,11 @@ target_compile_options(plume_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # "world/flow_field.h"; generated types from the build tree, e.g.
 # "plume_msgs/msg/SensorReading.h".
 add_library(plume_root_include INTERFACE)
-target_include_directories(plume_root_include INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(plume_root_include INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                     $<INSTALL_INTERFACE:include/plume_swarm>)
 
 configure_file(components/version.h.in ${CMAKE_BINARY_DIR}/generated/plume_version.h @ONLY)
-target_include_directories(plume_root_include INTERFACE ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(plume_root_include INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 
 add_subdirectory(idl)
 add_subdirectory(components)
@@ -65,6 +66,10 @@ add_subdirectory(scenarios/security)
 add_subdirectory(scenarios/report)
 # The `plume` host, the composition root: above every area, linked to each.
 add_subdirectory(scenarios/app)
+
+# Install rules, the CMake package (find_package(plume_swarm CONFIG)) and the
+# Debian package (CPack), for building on plume-swarm from another tree.
+include(scenarios/app/install.cmake)
 
 if(PLUME_BUILD_TESTS)
   enable_testing()

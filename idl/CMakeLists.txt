@@ -42,7 +42,9 @@ plume_generate_package(builtin_interfaces -typeros2 gen_sources)
 plume_generate_package(rosgraph_msgs -typeros2 gen_sources)
 
 add_library(plume_msgs STATIC ${gen_sources})
-target_include_directories(plume_msgs SYSTEM PUBLIC ${gen_root} ${gen_root}/plume_msgs/msg)
+target_include_directories(plume_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_root}> $<BUILD_INTERFACE:${gen_root}/plume_msgs/msg>
+                                                  $<INSTALL_INTERFACE:include/plume_swarm/idl_gen>
+                                                  $<INSTALL_INTERFACE:include/plume_swarm/idl_gen/plume_msgs/msg>)
 target_link_libraries(plume_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(plume_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
