@@ -12,6 +12,7 @@ packages=(
   chromium  # headless browser for the HTML report test (tests/report)
   libssl-dev  # libcrypto: `plume keys` and the credential checks of DDS Security mode
   clang libfuzzer-14-dev  # scripts/fuzz.sh: the libFuzzer harnesses of tests/fuzz
+  file  # cpack -G DEB finds the ELF files to hand to dpkg-shlibdeps with it (tests/install)
 )
 
 missing=()
