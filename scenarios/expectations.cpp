@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "scenarios/results_summary.h"
+#include "scenarios/xml_escape.h"
 
 namespace plume::scenarios {
 
@@ -244,25 +245,6 @@ std::string expectation_line(const ExpectationResult& r) {
   return "expect " + who + " " + e.metric + " " + e.bounds_text() + ": " + r.detail +
          (r.passed ? " ok" : " FAILED");
 }
-
-namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string junit_xml(const std::string& scenario, const std::vector<ExpectationResult>& results) {
   std::size_t failures = 0;

@@ -1,5 +1,7 @@
 #include "scenarios/report/svg_writer.h"
 
+#include "scenarios/xml_escape.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -25,21 +27,7 @@ const char* anchor_name(Anchor a) {
 
 }  // namespace
 
-std::string escape_xml(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape_xml(std::string_view text) { return xml_escape(text); }
 
 std::size_t utf8_length(std::string_view text) {
   std::size_t n = 0;

@@ -20,8 +20,6 @@ using testing::scratch_dir;
 using testing::slurp_file;
 using testing::write_json;
 
-#define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
-
 std::string errors_of(const json& doc) {
   try {
     scenario_from_json(doc, "e.json");

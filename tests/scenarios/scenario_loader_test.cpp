@@ -24,8 +24,6 @@ std::string errors_of(const std::string& text, const std::string& source = "bad.
   return "";
 }
 
-#define EXPECT_HAS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
-
 TEST(ScenarioLoader, MinimalFileGetsEveryDefault) {
   const Scenario s = parse_scenario(R"({"name":"x","vehicles":[{"id":"auv1"}]})", "min.json");
   EXPECT_EQ(s.name, "x");

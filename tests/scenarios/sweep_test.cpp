@@ -15,8 +15,6 @@ using testing::plume;
 using testing::scratch_dir;
 using testing::slurp_file;
 
-#define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
-
 TEST(SweepGrid, ParsesValuesAsJsonWithBareWordsAsStrings) {
   const SweepParameter p = parse_sweep_parameter("/vehicles/0/home_m=[80,-30],[80,30]");
   EXPECT_EQ(p.pointer, "/vehicles/0/home_m");

@@ -7,6 +7,9 @@
 
 #include "scenarios/batch_runner.h"
 
+// `text` contains `part`; on failure prints the whole text.
+#define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
+
 namespace plume::scenarios::testing {
 
 inline std::filesystem::path source_dir() { return PLUME_SOURCE_DIR; }
