@@ -53,13 +53,20 @@ void check_declarations(const std::vector<Score>& scores, std::uint32_t run_inde
 
 }  // namespace
 
-PlumeSnapshot snapshot_of(const world::PlumeModel& plume, double mission_t_s, double threshold_per_cm3) {
+PlumeSnapshot snapshot_of(const world::PlumeModel& plume, double mission_t_s, double threshold_per_cm3,
+                          double depth_m) {
   PlumeSnapshot s;
   s.mission_t_s = mission_t_s;
+  s.depth_m = depth_m;
   const world::FilamentView f = plume.filaments();
   for (std::size_t i = 0; i < f.count; ++i) {
+    // A filament more than kSliceHalfWidthRadii radii above or below the
+    // slice adds less than exp(-4.5) of its peak there: not drawn, even when
+    // its neighbours make the slice above threshold at its (x, y).
+    const double dz_m = f.depth_m[i] - depth_m;
+    if (dz_m * dz_m > kSliceHalfWidthRadii * kSliceHalfWidthRadii * f.r_sq_m2[i]) continue;
     const Eigen::Vector2d p(f.x_m[i], f.y_m[i]);
-    const double c = plume.concentration(p);
+    const double c = plume.concentration(p, depth_m);
     if (!(c > threshold_per_cm3)) continue;
     // Gaussian kernel c exp(-r^2 / (2 R^2)) = threshold at this r.
     const double r_m = std::sqrt(f.r_sq_m2[i]) * std::sqrt(2.0 * std::log(c / threshold_per_cm3));
@@ -81,12 +88,16 @@ std::vector<PlumeSnapshot> plume_snapshots(const Scenario& scenario, std::uint64
   world::PlumeModel plume(scenario.world, world::plume_seed_for(run_seed));
   const std::uint64_t spin = spin_up_steps(scenario);
   const double dt_s = scenario.world.dt_s;
+  // The slice the (first) vehicle samples: its instrument depth, by default the source's.
+  const double depth_m = !scenario.vehicles.empty() && scenario.vehicles.front().depth_m
+                             ? *scenario.vehicles.front().depth_m
+                             : scenario.world.source_depth_m;
   std::vector<PlumeSnapshot> out;
   for (const double t_s : mission_times_s) {
     // The world step at which run_single sampled mission time t_s.
     const auto target = spin + static_cast<std::uint64_t>(std::llround(std::max(0.0, t_s) / dt_s));
     while (plume.step_count() < target) plume.step();
-    out.push_back(snapshot_of(plume, t_s, scenario.instruments.threshold_per_cm3));
+    out.push_back(snapshot_of(plume, t_s, scenario.instruments.threshold_per_cm3, depth_m));
   }
   return out;
 }

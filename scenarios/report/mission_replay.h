@@ -35,13 +35,19 @@ struct FlowArrow {
 
 struct PlumeSnapshot {
   double mission_t_s = 0.0;
-  std::vector<FilamentDot> filaments;  // above-threshold filaments, weakest first
+  double depth_m = 0.0;                // the horizontal slice drawn, m, positive down
+  std::vector<FilamentDot> filaments;  // above-threshold filaments near the slice, weakest first
   std::vector<FlowArrow> flow;         // every grid node
 };
 
-// The plume as it is now: filaments whose centre concentration exceeds
-// `threshold_per_cm3`, and the flow at the grid nodes.
-PlumeSnapshot snapshot_of(const world::PlumeModel& plume, double mission_t_s, double threshold_per_cm3);
+// Filaments farther than this many radii R from the slice are not drawn.
+inline constexpr double kSliceHalfWidthRadii = 3.0;
+
+// The plume as it is now in the horizontal slice at `depth_m`: filaments
+// within kSliceHalfWidthRadii radii of the slice whose centre, projected
+// onto it, is above `threshold_per_cm3`; and the flow at the grid nodes.
+PlumeSnapshot snapshot_of(const world::PlumeModel& plume, double mission_t_s, double threshold_per_cm3,
+                          double depth_m);
 
 // The plume of the run with `run_seed` at each of `mission_times_s`
 // (ascending), from one re-simulation.

@@ -166,8 +166,9 @@ std::string report_html(const std::filesystem::path& results_dir) {
 
   html += section("table-i", "Table I against the paper", table_i_html(f));
   html += section("missions", "Missions (cf. the paper's Fig. 5)",
-                  "<p class=\"note\">Grey: where the plume is above the detection threshold (each filament's "
-                  "footprint, darker = more concentrated); arrows: the flow at the grid nodes; the trajectory "
+                  "<p class=\"note\">Grey: where the plume is above the detection threshold in the horizontal "
+                  "slice at the vehicle's depth (each filament's footprint, darker = more concentrated; "
+                  "filaments more than three radii above or below the slice are not drawn); arrows: the flow at the grid nodes; the trajectory "
                   "is coloured by behavior mode.</p>\n" + missions_html(f));
   html += section("distributions", "Declared positions, errors and time cost", distributions_html(f));
   html += section("outcomes", "Outcomes",

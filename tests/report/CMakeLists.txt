@@ -8,6 +8,7 @@ add_executable(report_tests
   figure_lcdp_statistics_test.cpp
   figure_outcomes_test.cpp
   figure_mission_test.cpp
+  plume_slice_test.cpp
   markdown_html_test.cpp
   parameters_section_test.cpp
   results_folder_test.cpp
