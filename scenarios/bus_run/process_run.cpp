@@ -77,6 +77,12 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
   }
   const std::string what = scenario.name + " run " + std::to_string(run_index) + " (domain " +
                            std::to_string(domain) + ")";
+  // The first component to fail is the cause: a scorer that gave up first
+  // leaves the world still waiting, which is not the world's fault.
+  if (scorer_status > 0 && world_status < 0) {
+    throw std::runtime_error(what + ": the scorer process failed with status " + std::to_string(scorer_status) +
+                             " while the world was still running");
+  }
   if (world_status != 0) {
     throw std::runtime_error(what + ": the world process " +
                              (world_status < 0 ? "did not finish in time" : "failed with status " +

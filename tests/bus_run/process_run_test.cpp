@@ -1,5 +1,5 @@
 // Runs with every component in its own OS process, connected only by Fast
-// DDS: equal to the in-process bus for one and three vehicles, a killed
+// DDS: equal to the in-process bus for one, three and 32 vehicles, a killed
 // vehicle comes back as lost, a dead world makes the others leave, and what
 // killed processes leave behind does not break the next run.
 
@@ -33,13 +33,14 @@ using namespace std::chrono_literals;
 using components::ChildProcess;
 
 // A scenario file in a fresh temporary folder.
-std::string write_scenario(const std::string& name, const nlohmann::json& vehicles, double t_max_s) {
+std::string write_scenario(const std::string& name, const nlohmann::json& vehicles, double t_max_s,
+                           std::uint32_t runs = 2) {
   const fs::path dir = fs::temp_directory_path() / ("plume-proc-test-" + std::to_string(getpid()));
   fs::create_directories(dir);
   nlohmann::json j = {{"name", name},
                       {"vehicles", vehicles},
                       {"mission", {{"t_max_s", t_max_s}, {"spin_up_s", 20.0}}},
-                      {"runs", 2},
+                      {"runs", runs},
                       {"master_seed", 11}};
   const fs::path p = dir / (name + ".json");
   std::ofstream(p) << j.dump(2);
@@ -54,17 +55,17 @@ ProcessRunOptions options_for(const std::string& path, std::uint32_t offset) {
   return o;
 }
 
-void expect_equal_runs(const std::string& path, std::uint32_t offset) {
+void expect_equal_runs(const std::string& path, std::uint32_t offset, std::size_t min_trace_points = 1000) {
   const Scenario s = load_scenario_file(path);
   RunOptions ro;
   ro.record_trace = true;
-  for (std::uint32_t i = 0; i < 2; ++i) {
+  for (std::uint32_t i = 0; i < s.runs; ++i) {
     const auto seed = run_seed_for(s, i);
     const RunResult local = run_single_inprocess(s, i, seed, ro);
     const RunResult across = run_in_processes(options_for(path, offset), s, i, seed, ro);
     ASSERT_EQ(local.vehicles.size(), s.vehicles.size());
     for (std::size_t v = 0; v < local.vehicles.size(); ++v) {
-      EXPECT_GT(local.vehicles[v].trace.size(), 1000u);
+      EXPECT_GT(local.vehicles[v].trace.size(), min_trace_points);
       EXPECT_FALSE(across.vehicles[v].lost);
     }
     SCOPED_TRACE("run " + std::to_string(i));
@@ -83,6 +84,20 @@ TEST(ProcessRun, ThreeVehiclesAcrossProcessesEqualInProcessBus) {
                                               {{"id", "auv2"}, {"home_m", {80.0, 30.0}}},
                                               {{"id", "auv3"}, {"home_m", {95.0, 0.0}}}});
   expect_equal_runs(write_scenario("proc3", vehicles, 150.0), 52);
+}
+
+// Fast DDS keeps at most 10 instances of a keyed topic by default: an
+// eleventh announcing participant (10 vehicles and the scorer) was dropped and
+// the run never started. 32 vehicles, a short mission: every vehicle answers
+// every period and the result equals the in-process bus's.
+TEST(ProcessRun, ThirtyTwoVehiclesAcrossProcessesEqualInProcessBus) {
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (int i = 0; i < 32; ++i) {
+    char id[8];
+    std::snprintf(id, sizeof id, "auv%02d", i);
+    vehicles.push_back({{"id", id}, {"home_m", {60.0 + 5.0 * (i % 8), -42.0 + 12.0 * (i / 8)}}});
+  }
+  expect_equal_runs(write_scenario("proc32", vehicles, 8.0, 1), 56, 700);
 }
 
 std::vector<std::string> command(const std::string& path, const char* what, std::uint32_t domain,

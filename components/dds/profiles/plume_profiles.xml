@@ -15,6 +15,13 @@
                     per instance (lock-step has one in flight per vehicle) so
                     unacknowledged samples cannot fill the shared-memory segment.
     plume_latched   reliable, transient-local: RunInfo, for late joiners.
+  Every profile raises the instance limit from Fast DDS's default of 10:
+  every topic is keyed by vehicle (or run), so with the default an eleventh
+  announcing vehicle (10 vehicles and the scorer) was silently refused by
+  the world's reader and the run never started. 256 instances hold the
+  largest swarm a scenario may hold (scenario.schema.json: 64 vehicles) with room
+  for observers and foreign vehicles; max_samples covers 256 x the per-
+  instance limit, as Fast DDS requires.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -78,6 +85,12 @@
       </qos>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>102400</max_samples>
+          <max_instances>256</max_instances>
+          <max_samples_per_instance>400</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
       </topic>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -90,6 +103,12 @@
       </qos>
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>102400</max_samples>
+          <max_instances>256</max_instances>
+          <max_samples_per_instance>400</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
       </topic>
     </data_reader>
 
@@ -100,6 +119,12 @@
       </qos>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>256</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
       </topic>
     </data_writer>
     <data_reader profile_name="plume_latched">
@@ -109,6 +134,12 @@
       </qos>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>256</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
       </topic>
     </data_reader>
   </profiles>
