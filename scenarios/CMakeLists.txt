@@ -17,6 +17,7 @@ add_library(plume_scenarios STATIC
   scoring.cpp
   lcdp_statistics.cpp
   swarm_scoring.cpp
+  closest_approach.cpp
   scenario.cpp
   schema_check.cpp
   scenario_loader.cpp
@@ -29,6 +30,7 @@ add_library(plume_scenarios STATIC
   json_depth.cpp
   work_limits.cpp
   results_summary.cpp
+  results_swarm.cpp
   results_table.cpp
   results_trace.cpp
   progress.cpp

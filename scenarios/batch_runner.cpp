@@ -15,6 +15,7 @@
 #include "scenarios/json_depth.h"
 #include "scenarios/results_files.h"
 #include "scenarios/results_runs.h"
+#include "scenarios/results_swarm.h"
 #include "scenarios/results_table.h"
 #include "scenarios/results_trace.h"
 #include "scenarios/runs_check.h"
@@ -126,8 +127,14 @@ std::pair<std::uint32_t, std::uint32_t> parse_shard(const std::string& text) {
 
 GroupedSummary write_summary_files(const fs::path& dir, const Scenario& scenario,
                                    const std::vector<Score>& scores, const BatchInfo& info) {
-  GroupedSummary grouped = summarize_grouped(scores);
+  const double min_separation_m = swarm_min_separation_m(scenario);
+  GroupedSummary grouped = summarize_grouped(scores, min_separation_m);
   write_text_file_atomically(dir / results_files::kSummary, summary_file_json(grouped, info).dump(2) + "\n");
+  if (scenario.vehicles.size() > 1) {
+    write_text_file_atomically(dir / results_files::kSwarm,
+                               swarm_jsonl(grouped.swarm_runs, LineIdentity{scenario_digest(scenario), scenario.master_seed},
+                                           min_separation_m));
+  }
   TableInfo table;
   table.batch = info;
   table.declarator_parameters = labels_of(scenario);

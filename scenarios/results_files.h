@@ -7,6 +7,7 @@ namespace plume::scenarios::results_files {
 inline constexpr const char* kScenario = "scenario.json";  // the resolved scenario
 inline constexpr const char* kBatch = "batch.json";        // {"shard_index", "shard_count"}
 inline constexpr const char* kRuns = "runs.jsonl";         // one line per (run, vehicle, declarator)
+inline constexpr const char* kSwarm = "swarm.jsonl";       // with several vehicles: one line per (run, declarator group)
 inline constexpr const char* kSummary = "summary.json";
 inline constexpr const char* kTable = "table.md";
 inline constexpr const char* kReport = "report.html";

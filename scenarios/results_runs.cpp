@@ -41,6 +41,8 @@ std::string score_to_json_line(const Score& s, const LineIdentity& identity) {
   j["dy_m"] = opt(s.dy_m);
   j["t_d_s"] = opt(s.t_d_s);
   j["t_from_home_s"] = opt(s.t_from_home_s);
+  j["near_source_t_s"] = opt(s.near_source_t_s);
+  j["closest_neighbour_m"] = opt(s.closest_neighbour_m);
   j["lcdps"] = s.lcdps;
   j["contact_leaf"] = s.lcdp_stats.contact_origin;
   j["lcdp_interval_bins"] = s.lcdp_stats.interval_bins;
@@ -69,6 +71,9 @@ Score score_from_json(const json& j) {
     s.dy_m = get_opt(j, "dy_m");
     s.t_d_s = get_opt(j, "t_d_s");
     s.t_from_home_s = get_opt(j, "t_from_home_s");
+    // Absent from lines written before the swarm's clock and separation were kept.
+    if (j.contains("near_source_t_s")) s.near_source_t_s = get_opt(j, "near_source_t_s");
+    if (j.contains("closest_neighbour_m")) s.closest_neighbour_m = get_opt(j, "closest_neighbour_m");
     s.lcdps = j.at("lcdps").get<std::uint32_t>();
     s.lcdp_stats.contact_origin = j.at("contact_leaf").get<decltype(s.lcdp_stats.contact_origin)>();
     s.lcdp_stats.interval_bins = j.at("lcdp_interval_bins").get<decltype(s.lcdp_stats.interval_bins)>();

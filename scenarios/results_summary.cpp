@@ -107,7 +107,14 @@ nlohmann::ordered_json swarm_summary_to_json(const SwarmSummary& m) {
   j["mean_consensus_error_m"] = opt(m.mean_consensus_error_m);
   j["mean_best_error_m"] = opt(m.mean_best_error_m);
   j["mean_error_m"] = opt(m.mean_error_m);
-  j["mean_first_declaration_t_s"] = opt(m.mean_first_declaration_t_s);
+  j["mean_first_from_home_s"] = opt(m.mean_first_from_home_s);
+  j["mean_first_t_d_s"] = opt(m.mean_first_t_d_s);
+  j["min_separation_m"] = m.min_separation_m;
+  j["runs_with_closest_approach"] = m.runs_with_closest_approach;
+  j["min_closest_approach_m"] = opt(m.min_closest_approach_m);
+  j["mean_closest_approach_m"] = opt(m.mean_closest_approach_m);
+  j["runs_below_min_separation"] = m.runs_below_min_separation;
+  j["below_min_separation_rate"] = m.below_min_separation_rate;
   return j;
 }
 
@@ -123,7 +130,14 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_consensus_error_m = get_opt(j, "mean_consensus_error_m");
   m.mean_best_error_m = get_opt(j, "mean_best_error_m");
   m.mean_error_m = get_opt(j, "mean_error_m");
-  m.mean_first_declaration_t_s = get_opt(j, "mean_first_declaration_t_s");
+  m.mean_first_from_home_s = get_opt(j, "mean_first_from_home_s");
+  m.mean_first_t_d_s = get_opt(j, "mean_first_t_d_s");
+  m.min_separation_m = j.at("min_separation_m").get<double>();
+  m.runs_with_closest_approach = j.at("runs_with_closest_approach").get<std::uint32_t>();
+  m.min_closest_approach_m = get_opt(j, "min_closest_approach_m");
+  m.mean_closest_approach_m = get_opt(j, "mean_closest_approach_m");
+  m.runs_below_min_separation = j.at("runs_below_min_separation").get<std::uint32_t>();
+  m.below_min_separation_rate = j.at("below_min_separation_rate").get<double>();
   return m;
 }
 

@@ -95,15 +95,21 @@ std::string lcdp_line(const std::string& label, const LcdpStatistics& s) {
 
 constexpr const char* kSwarmHeader =
     "| Declarator | Runs with a declaration | Declarations | Consensus within 10 m | Consensus error "
-    "| Best within 10 m | Best error | Mean error | First declaration |\n"
-    "|---|---|---|---|---|---|---|---|---|\n";
+    "| Best within 10 m | Best error | Mean error "
+    "| First declaration (T̄_D, from the swarm's first within 10 m; from leaving home) "
+    "| Closest approach (least; mean) | Runs below the minimum separation |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
+
+std::string opt_s(const std::optional<double>& v) { return v ? fmt("%.2f s", *v) : std::string("–"); }
 
 std::string swarm_line(const std::string& label, const SwarmSummary& m) {
   return "| " + label + " | " + count_of(m.runs_declared, m.runs) + " | " + std::to_string(m.declarations) +
          " | " + count_of(m.consensus_success, m.runs) + " | " + opt_m(m.mean_consensus_error_m) + " | " +
          count_of(m.best_success, m.runs) + " | " + opt_m(m.mean_best_error_m) + " | " +
-         opt_m(m.mean_error_m) + " | " +
-         (m.mean_first_declaration_t_s ? fmt("%.2f s", *m.mean_first_declaration_t_s) : "–") + " |\n";
+         opt_m(m.mean_error_m) + " | T̄_D = " + opt_s(m.mean_first_t_d_s) + "; from leaving home " +
+         opt_s(m.mean_first_from_home_s) + " | " + opt_m(m.min_closest_approach_m) + "; " +
+         opt_m(m.mean_closest_approach_m) + " | " + count_of(m.runs_below_min_separation, m.runs_with_closest_approach) +
+         " below " + fmt("%.1f m", m.min_separation_m) + " |\n";
 }
 
 std::string method_label(const std::string& name, const TableInfo& info) {
@@ -147,7 +153,11 @@ std::string table_markdown(const GroupedSummary& grouped, const TableInfo& info)
   if (!grouped.swarm.empty()) {
     md += "\n## Swarm\n\n"
           "All vehicles of a run together: the consensus is the geometric median of every declaration "
-          "made by T_max; errors are per run, then averaged over the runs with a declaration.\n\n";
+          "made by T_max; errors are per run, then averaged over the runs with a declaration. Times are "
+          "mission time on the per-vehicle rows' two origins: T̄_D from the first time any vehicle of the "
+          "swarm came within 10 m of the source (compare with a vehicle's T̄_D), and from leaving home "
+          "(compare with a vehicle's time from leaving home). The closest approach is the least distance in "
+          "the plane between two vehicles at one world step of the run.\n\n";
     md += kSwarmHeader;
     for (const auto& [name, m] : grouped.swarm) {
       md += swarm_line(name == kAllDeclarators ? std::string("all declarators") : method_label(name, info), m);

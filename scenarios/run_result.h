@@ -62,13 +62,16 @@ struct VehicleRunResult {
   bool mission_complete = false;                // returned home (or done) before the end
   bool lost = false;                            // dropped by the world (bus runs only)
   double end_t_s = 0.0;                         // mission time when the vehicle stopped
+  // Smallest distance in the plane to another vehicle at the same world step
+  // (closest_approach.h); absent without another vehicle in the run.
+  std::optional<double> closest_neighbour_m;
   std::vector<TracePoint> trace;                // only when RunOptions::record_trace
 
   bool operator==(const VehicleRunResult& o) const {
     return id == o.id && declarators == o.declarators && declarations == o.declarations &&
            lcdps == o.lcdps && first_near_source_t_s == o.first_near_source_t_s &&
            mission_complete == o.mission_complete && lost == o.lost && end_t_s == o.end_t_s &&
-           trace == o.trace;
+           closest_neighbour_m == o.closest_neighbour_m && trace == o.trace;
   }
 };
 

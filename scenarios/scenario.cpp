@@ -1,5 +1,6 @@
 #include "scenarios/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -32,6 +33,15 @@ std::vector<std::pair<std::string, std::string>> declarator_labels(const Vehicle
     labels.emplace_back("siz_f", buf);
   }
   return labels;
+}
+
+double swarm_min_separation_m(const Scenario& s) {
+  double least_m = kDefaultMinSeparationM;
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+    const double m = s.vehicles[i].agent.avoidance.min_separation_m;
+    least_m = i == 0 ? m : std::min(least_m, m);
+  }
+  return least_m;
 }
 
 ScoringParams scoring_params(const Scenario& s) {

@@ -49,6 +49,9 @@ std::uint64_t spin_up_steps(const Scenario& scenario);
 // The declarators a vehicle runs, in the order the agent installs them
 // ("siz_t", "siz_f"); the scorer gives each one line per run.
 std::vector<std::string> declarator_names(const VehicleSpec& vehicle);
+// The swarm's separation-loss threshold: the least avoidance.min_separation_m
+// of its vehicles (5 m by default).
+double swarm_min_separation_m(const Scenario& scenario);
 // Their parameters as Table I prints them, e.g. {"siz_f", "ε_F = 6 m, N_min = 6"}.
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& vehicle);
 

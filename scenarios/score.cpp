@@ -23,7 +23,8 @@ bool Score::operator==(const Score& o) const {
   return run == o.run && seed == o.seed && vehicle == o.vehicle && declarator == o.declarator &&
          outcome == o.outcome && x_m == o.x_m && y_m == o.y_m && t_s == o.t_s &&
          error_m == o.error_m && dx_m == o.dx_m && dy_m == o.dy_m && t_d_s == o.t_d_s &&
-         t_from_home_s == o.t_from_home_s && lcdp_stats == o.lcdp_stats && lcdps == o.lcdps;
+         t_from_home_s == o.t_from_home_s &&
+         near_source_t_s == o.near_source_t_s && closest_neighbour_m == o.closest_neighbour_m && lcdp_stats == o.lcdp_stats && lcdps == o.lcdps;
 }
 
 }  // namespace plume::scenarios

@@ -32,6 +32,9 @@ struct Score {
   // of the source; absent if the vehicle had not been that close.
   std::optional<double> t_d_s;
   std::optional<double> t_from_home_s;  // t_s − the time the vehicle left home (mission time 0)
+  // The vehicle's, whatever the declarator (the same in its every line):
+  std::optional<double> near_source_t_s;      // first mission time within 10 m of the source
+  std::optional<double> closest_neighbour_m;  // closest approach to another vehicle (closest_approach.h)
   std::uint32_t lcdps = 0;              // LCDPs recorded by the declaration (or the end)
   LcdpStatistics lcdp_stats;            // of those LCDPs
 

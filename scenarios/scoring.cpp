@@ -102,7 +102,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
   return m;
 }
 
-GroupedSummary summarize_grouped(const std::vector<Score>& scores) {
+GroupedSummary summarize_grouped(const std::vector<Score>& scores, double min_separation_m) {
   std::vector<std::pair<std::string, std::vector<const Score*>>> by_decl;
   std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::vector<const Score*>>>>>
       by_vehicle;
@@ -118,7 +118,10 @@ GroupedSummary summarize_grouped(const std::vector<Score>& scores) {
     for (const auto& [name, list] : decls) rows.emplace_back(name, summarize(list));
     g.by_vehicle.emplace_back(vehicle, std::move(rows));
   }
-  if (g.by_vehicle.size() > 1) g.swarm = summarize_swarm(score_swarm_runs(scores), kBin10m);
+  if (g.by_vehicle.size() > 1) {
+    g.swarm_runs = score_swarm_runs(scores);
+    g.swarm = summarize_swarm(g.swarm_runs, kBin10m, min_separation_m);
+  }
   return g;
 }
 
@@ -143,7 +146,10 @@ std::vector<Score> score_run(const ScoringParams& params, const RunResult& run) 
       }
       in.lcdp_stats = lcdp_statistics(
           v.lcdps, in.first_declaration ? in.first_declaration->t_s : std::numeric_limits<double>::infinity());
-      out.push_back(score_declarator(params, run.run_index, run.run_seed, v.id, name, in));
+      Score s = score_declarator(params, run.run_index, run.run_seed, v.id, name, in);
+      s.near_source_t_s = v.first_near_source_t_s;
+      s.closest_neighbour_m = v.closest_neighbour_m;
+      out.push_back(std::move(s));
     }
   }
   return out;

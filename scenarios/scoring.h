@@ -104,10 +104,13 @@ Summary summarize(const std::vector<const Score*>& scores);
 struct GroupedSummary {
   std::vector<std::pair<std::string, Summary>> by_declarator;
   std::vector<std::pair<std::string, std::vector<std::pair<std::string, Summary>>>> by_vehicle;
+  std::vector<SwarmRunScore> swarm_runs;                    // score_swarm_runs(); empty with one vehicle
   std::vector<std::pair<std::string, SwarmSummary>> swarm;  // empty with one vehicle
 };
 
-GroupedSummary summarize_grouped(const std::vector<Score>& scores);
+// `min_separation_m`: the swarm's separation-loss threshold (SwarmSummary).
+GroupedSummary summarize_grouped(const std::vector<Score>& scores,
+                                 double min_separation_m = kDefaultMinSeparationM);
 
 // Scores every (vehicle, declarator) of one run, in the run's vehicle order and
 // each vehicle's declarator order. Only a declarator's first declaration counts

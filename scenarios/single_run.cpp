@@ -9,6 +9,7 @@
 #include <numeric>
 #include <vector>
 
+#include "scenarios/closest_approach.h"
 #include "vehicles/vehicle_agent.h"
 #include "world/instrument.h"
 #include "world/period.h"
@@ -95,6 +96,7 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
   period.reserve(slots.size());
   members.reserve(slots.size());
   for (auto& s : slots) s->neighbours_m.reserve(slots.size());
+  ClosestApproach closest(slots.size());
 
   while (!window.over(plume.time_s())) {
     period.clear();
@@ -111,6 +113,12 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
     if (period.empty()) break;
 
     world::advance_period(plume, n_steps, period.data(), period.size());
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      for (std::size_t o = i + 1; o < members.size(); ++o) {
+        closest.observe_pair(members[i], members[o], period[i].track_m, period[o].track_m,
+                             static_cast<std::size_t>(n_steps));
+      }
+    }
 
     for (std::size_t i = 0; i < members.size(); ++i) {
       const std::size_t k = members[i];
@@ -147,6 +155,7 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
   for (std::size_t k = 0; k < slots.size(); ++k) {
     result.vehicles[k].first_near_source_t_s = slots[k]->near.first_t_s();
     result.vehicles[k].mission_complete = slots[k]->agent.mission_complete();
+    result.vehicles[k].closest_neighbour_m = closest.of(k);
   }
   result.end_t_s = mission_time_s(plume.time_s(), t_start_s, dt_s);
   return result;

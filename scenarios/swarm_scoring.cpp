@@ -27,21 +27,31 @@ bool is_median_at(const std::vector<Eigen::Vector2d>& points, std::size_t j) {
 }
 
 
+void keep_min(std::optional<double>& into, const std::optional<double>& v) {
+  if (v) into = into ? std::min(*into, *v) : *v;
+}
+
 SwarmRunScore score_group(std::uint32_t run, const std::string& name, const std::vector<const Score*>& list) {
   SwarmRunScore r;
   r.run = run;
+  r.seed = list.front()->seed;
   r.declarator = name;
   std::vector<Eigen::Vector2d> errors;
   double sum_m = 0.0;
   for (const Score* s : list) {
+    keep_min(r.near_source_t_s, s->near_source_t_s);
+    keep_min(r.closest_approach_m, s->closest_neighbour_m);
     if (!s->error_m) continue;  // over time or lost: nothing declared
     ++r.declarations;
     sum_m += *s->error_m;
-    r.best_error_m = r.best_error_m ? std::min(*r.best_error_m, *s->error_m) : *s->error_m;
-    r.first_t_s = r.first_t_s ? std::min(*r.first_t_s, *s->t_s) : *s->t_s;
+    keep_min(r.best_error_m, s->error_m);
+    keep_min(r.first_from_home_s, s->t_s);
     errors.emplace_back(*s->dx_m, *s->dy_m);
   }
   if (r.declarations == 0) return r;
+  if (r.near_source_t_s && *r.near_source_t_s <= *r.first_from_home_s) {
+    r.first_t_d_s = *r.first_from_home_s - *r.near_source_t_s;
+  }
   r.mean_error_m = sum_m / r.declarations;
   r.consensus_d_m = geometric_median(errors);
   r.consensus_error_m = r.consensus_d_m->norm();
@@ -96,9 +106,10 @@ std::vector<SwarmRunScore> score_swarm_runs(const std::vector<Score>& scores) {
 }
 
 std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vector<SwarmRunScore>& runs,
-                                                                  double success_radius_m) {
+                                                                  double success_radius_m, double min_separation_m) {
   struct Sums {
-    double consensus_m = 0.0, best_m = 0.0, mean_m = 0.0, first_s = 0.0;
+    double consensus_m = 0.0, best_m = 0.0, mean_m = 0.0, first_s = 0.0, first_t_d_s = 0.0, closest_m = 0.0;
+    std::uint32_t t_d_runs = 0;
   };
   std::vector<std::pair<std::string, SwarmSummary>> out;
   std::vector<std::pair<std::string, Sums>> sums;
@@ -106,6 +117,13 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
     SwarmSummary& m = out[group_index(out, r.declarator)].second;
     Sums& s = sums[group_index(sums, r.declarator)].second;
     ++m.runs;
+    m.min_separation_m = min_separation_m;
+    if (r.closest_approach_m) {
+      ++m.runs_with_closest_approach;
+      s.closest_m += *r.closest_approach_m;
+      keep_min(m.min_closest_approach_m, r.closest_approach_m);
+      m.runs_below_min_separation += *r.closest_approach_m < min_separation_m ? 1U : 0U;
+    }
     if (!r.declarations) continue;
     ++m.runs_declared;
     m.declarations += r.declarations;
@@ -114,7 +132,11 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
     s.consensus_m += *r.consensus_error_m;
     s.best_m += *r.best_error_m;
     s.mean_m += *r.mean_error_m;
-    s.first_s += *r.first_t_s;
+    s.first_s += *r.first_from_home_s;
+    if (r.first_t_d_s) {
+      s.first_t_d_s += *r.first_t_d_s;
+      ++s.t_d_runs;
+    }
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     SwarmSummary& m = out[i].second;
@@ -125,7 +147,12 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
       m.mean_consensus_error_m = s.consensus_m / m.runs_declared;
       m.mean_best_error_m = s.best_m / m.runs_declared;
       m.mean_error_m = s.mean_m / m.runs_declared;
-      m.mean_first_declaration_t_s = s.first_s / m.runs_declared;
+      m.mean_first_from_home_s = s.first_s / m.runs_declared;
+    }
+    if (s.t_d_runs) m.mean_first_t_d_s = s.first_t_d_s / s.t_d_runs;
+    if (m.runs_with_closest_approach) {
+      m.mean_closest_approach_m = s.closest_m / m.runs_with_closest_approach;
+      m.below_min_separation_rate = static_cast<double>(m.runs_below_min_separation) / m.runs_with_closest_approach;
     }
   }
   return out;

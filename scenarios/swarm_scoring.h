@@ -1,9 +1,14 @@
 #pragma once
-// Scoring a swarm (issue 7, "Swarms"): per run, all the declarations of every
-// vehicle taken together — the first declaration time, the best and the mean
-// error, and a consensus point (the geometric median of the declared points)
-// with its error — per declarator and over all declarators; then aggregated
-// over the runs. Pure (Eigen + the standard library), computed from the
+// Scoring a swarm: per run, all the declarations of every vehicle taken
+// together — the first declaration, the best and the mean error, and a
+// consensus point (the geometric median of the declared points) with its
+// error — per declarator and over all declarators, with the run's closest
+// approach between vehicles; then aggregated over the runs.
+//
+// One clock: every time is mission time, on the two origins the per-vehicle
+// rows use — from leaving home (the vehicles' t_from_home_s) and from the
+// first time a vehicle of the swarm came within 10 m of the source (the
+// paper's T_D, section IV, taken for the swarm as a whole). Pure (Eigen + the standard library), computed from the
 // runs.jsonl scores alone, so a resumed or merged batch gets the same numbers.
 //
 // A declaration counts when the scorer placed it (outcome success or
@@ -45,16 +50,26 @@ Eigen::Vector2d geometric_median(const std::vector<Eigen::Vector2d>& points);
 // Name of the group that pools every declarator.
 inline constexpr const char* kAllDeclarators = "all_declarators";
 
+// Vehicles closer than this in the plane count as a separation loss (the
+// avoidance layer's default min_separation_m).
+inline constexpr double kDefaultMinSeparationM = 5.0;
+
 // The swarm in one run, for one declarator (or all of them).
 struct SwarmRunScore {
   std::uint32_t run = 0;
+  std::uint64_t seed = 0;
   std::string declarator;          // a declarator's name, or kAllDeclarators
   std::uint32_t declarations = 0;  // counted declarations, over all vehicles
-  std::optional<double> first_t_s;                // earliest declaration, mission time
+  std::optional<double> first_from_home_s;        // earliest declaration, from leaving home (mission time)
+  std::optional<double> near_source_t_s;          // first time any vehicle was within 10 m of the source
+  // T_D of the swarm: first_from_home_s − near_source_t_s (absent if no
+  // vehicle had come that close by then).
+  std::optional<double> first_t_d_s;
   std::optional<double> best_error_m;             // smallest |declared − source|
   std::optional<double> mean_error_m;             // mean |declared − source|
   std::optional<Eigen::Vector2d> consensus_d_m;   // geometric median of (dx_m, dy_m)
   std::optional<double> consensus_error_m;        // |consensus_d_m|
+  std::optional<double> closest_approach_m;       // smallest distance between two vehicles in the run
 };
 
 // One SwarmRunScore per run and group (kAllDeclarators first, then the
@@ -72,11 +87,19 @@ struct SwarmSummary {
   std::uint32_t best_success = 0;       // best error <= success_radius_m
   double best_success_rate = 0.0;
   std::optional<double> mean_consensus_error_m, mean_best_error_m, mean_error_m;
-  std::optional<double> mean_first_declaration_t_s;
+  std::optional<double> mean_first_from_home_s;  // over runs with a declaration
+  std::optional<double> mean_first_t_d_s;        // over runs with a declaration and a T_D
+  // Separation, over the runs with two vehicles sharing a world step:
+  double min_separation_m = kDefaultMinSeparationM;
+  std::uint32_t runs_with_closest_approach = 0;
+  std::optional<double> min_closest_approach_m, mean_closest_approach_m;
+  std::uint32_t runs_below_min_separation = 0;  // closest approach < min_separation_m
+  double below_min_separation_rate = 0.0;       // of runs_with_closest_approach
 };
 
 // Groups as score_swarm_runs(); success within `success_radius_m` (10 m).
 std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vector<SwarmRunScore>& runs,
-                                                                  double success_radius_m = 10.0);
+                                                                  double success_radius_m = 10.0,
+                                                                  double min_separation_m = kDefaultMinSeparationM);
 
 }  // namespace plume::scenarios

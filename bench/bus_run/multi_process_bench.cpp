@@ -1,8 +1,11 @@
 // One world and three vehicles in four processes over Fast DDS shared memory,
 // lock-step: simulated seconds per wall second, with the control period at
 // 0.1 s (10 samples per exchange) and at dt (every step an exchange); and the
-// same scenario on the in-process bus in the same benchmark run.
+// same scenario on the in-process bus in the same benchmark run. And the
+// swarm's scale: 1, 3, 10 and 32 vehicles (one process each), over DDS and
+// on the in-process bus, with the cost of each added vehicle.
 //   build/bin/bench_bus_run --benchmark_counters_tabular=true
+//   build/bin/bench_bus_run --benchmark_filter=BM_SwarmScale --benchmark_counters_tabular=true
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -46,7 +49,33 @@ std::string scenario_file(double control_period_s) {
   return p.string();
 }
 
-// Runs world + 3 vehicles as processes once; returns (simulated s, wall s) of the mission.
+// n vehicles auv00.. on a grid of homes 5 m x 12 m apart down-flow of the source.
+std::string swarm_file(int n, double mission_s) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("plume-bench-swarm-" + std::to_string(getpid()) + "-" + std::to_string(n) + ".json");
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (int i = 0; i < n; ++i) {
+    char id[16];
+    std::snprintf(id, sizeof id, "auv%02d", i);
+    vehicles.push_back({{"id", id}, {"home_m", {60.0 + 5.0 * (i % 8), -42.0 + 12.0 * (i / 8)}}});
+  }
+  nlohmann::json j = {{"name", "bench_swarm"},
+                      {"vehicles", vehicles},
+                      {"mission", {{"t_max_s", mission_s}, {"spin_up_s", 10.0}}},
+                      {"runs", 1},
+                      {"master_seed", 5}};
+  std::ofstream(p) << j.dump();
+  return p.string();
+}
+
+std::vector<std::string> vehicle_ids(const std::string& scenario) {
+  std::vector<std::string> ids;
+  for (const auto& v : ps::load_scenario_file(scenario).vehicles) ids.push_back(v.id);
+  return ids;
+}
+
+// Runs the world and every vehicle as processes once; returns (simulated s,
+// wall s) of the mission as the world reports them.
 std::pair<double, double> run_processes(const std::string& scenario, std::uint32_t domain) {
   const std::string out = fs::temp_directory_path() / ("plume-bench-world-" + std::to_string(getpid()) + ".txt");
   auto cmd = [&](const char* what) {
@@ -56,7 +85,7 @@ std::pair<double, double> run_processes(const std::string& scenario, std::uint32
   world_cmd.insert(world_cmd.end(), {"--observers", "0"});
   plume::components::ChildProcess world(world_cmd, out);
   std::vector<std::unique_ptr<plume::components::ChildProcess>> vehicles;
-  for (const char* id : {"auv1", "auv2", "auv3"}) {
+  for (const std::string& id : vehicle_ids(scenario)) {
     auto c = cmd("vehicle");
     c.insert(c.end(), {"--id", id});
     vehicles.push_back(std::make_unique<plume::components::ChildProcess>(c));
@@ -104,6 +133,35 @@ void BM_ThreeVehiclesFourProcesses(benchmark::State& state) {
   state.counters["inprocess_over_dds"] = (ip_sim / ip_wall) / (sim / wall);
 }
 BENCHMARK(BM_ThreeVehiclesFourProcesses)->Arg(10)->Arg(1)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+
+// Simulated mission seconds per wall second with n vehicles (control period
+// 0.1 s), each in its own process over DDS shared memory and all on the
+// in-process bus; wall_ms_per_vehicle_s is the wall time one vehicle adds to
+// a simulated second (wall / simulated / n).
+void BM_SwarmScale(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::string scenario = swarm_file(n, 60.0);
+  double sim = 0, wall = 0, ip_sim = 0, ip_wall = 0;
+  for (auto _ : state) {
+    const auto [s, w] = run_processes(scenario, 150 + static_cast<std::uint32_t>(getpid() % 50));
+    if (w <= 0) {
+      state.SkipWithError("the world process failed");
+      return;
+    }
+    sim += s;
+    wall += w;
+    state.SetIterationTime(w);
+    const auto [s2, w2] = run_inprocess(scenario);
+    ip_sim += s2;
+    ip_wall += w2;
+  }
+  state.counters["vehicles"] = n;
+  state.counters["sim_s_per_wall_s_dds"] = sim / wall;
+  state.counters["sim_s_per_wall_s_inprocess"] = ip_sim / ip_wall;
+  state.counters["dds_wall_ms_per_vehicle_sim_s"] = 1000.0 * wall / sim / n;
+  state.counters["inprocess_wall_ms_per_vehicle_sim_s"] = 1000.0 * ip_wall / ip_sim / n;
+}
+BENCHMARK(BM_SwarmScale)->Arg(1)->Arg(3)->Arg(10)->Arg(32)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "scenarios/bus_run/run_recorder.h"
 
+#include <algorithm>
+
 #include "components/run_phase.h"
 #include "components/topics.h"
 #include "scenarios/single_run.h"
@@ -11,6 +13,7 @@ namespace topics = components::topics;
 
 RunRecorder::RunRecorder(components::Bus& bus, RunRecorderConfig config)
     : config_(std::move(config)),
+      closest_(config_.vehicles.size()),
       announce_out_(bus.advertise(topics::kVehicleAnnounce)),
       state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s) { on_state(s); })),
       reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
@@ -41,11 +44,13 @@ RunRecorder::RunRecorder(components::Bus& bus, RunRecorderConfig config)
           maybe_finish();
         }
       })) {
-  for (const auto& [id, declarators] : config_.vehicles) {
+  for (std::size_t i = 0; i < config_.vehicles.size(); ++i) {
+    const auto& [id, declarators] = config_.vehicles[i];
     auto [it, inserted] = tracks_.try_emplace(id, Track{VehicleRunResult{}, ProximityTracker(config_.scoring.source_m,
                                                                                               config_.scoring.success_radius_m),
                                                         {}, {}, 0, false});
     it->second.out.id = id;
+    it->second.index = i;
     it->second.out.declarators = declarators;
   }
 }
@@ -96,11 +101,33 @@ void RunRecorder::on_state(const msg::VehicleState& s) {
   t->out.end_t_s = mission_t(s.t_s());
   t->out.mission_complete = s.mission_complete();
   maybe_finish();
+  observe_separation(*t, s);
   for (const auto& p : s.poses()) t->near.observe(mission_t(p.t_s()), Eigen::Vector2d(p.x_m(), p.y_m()));
   if (config_.record_trace && !s.poses().empty()) {
     t->pending_poses.emplace(s.period(), s);
     trace_period(*t, s.period());
   }
+}
+
+// The world samples answer k's poses in its period k, every vehicle's at the
+// same world steps: pair them with the other answers of period k.
+void RunRecorder::observe_separation(const Track& t, const msg::VehicleState& s) {
+  if (s.poses().empty()) return;  // mission complete: no longer in the world
+  std::vector<Eigen::Vector2d> track_m;
+  track_m.reserve(s.poses().size());
+  for (const auto& p : s.poses()) track_m.emplace_back(p.x_m(), p.y_m());
+  auto& answers = period_tracks_[s.period()];
+  for (const auto& [other, other_m] : answers) {
+    closest_.observe_pair(t.index, other, track_m.data(), other_m.data(), std::min(track_m.size(), other_m.size()));
+  }
+  answers.emplace_back(t.index, std::move(track_m));
+  // Periods every running vehicle has answered can take no more answers.
+  std::uint32_t oldest_open = s.period();
+  for (const auto& [id, other] : tracks_) {
+    if (other.out.lost || other.out.mission_complete) continue;
+    oldest_open = std::min(oldest_open, other.has_state ? other.last_period : 0U);
+  }
+  period_tracks_.erase(period_tracks_.begin(), period_tracks_.lower_bound(oldest_open));
 }
 
 // SensorReading k holds the samples taken at VehicleState (k-1)'s poses.
@@ -146,6 +173,7 @@ RunResult RunRecorder::result() const {
     const Track& t = tracks_.at(id);
     VehicleRunResult v = t.out;
     v.first_near_source_t_s = t.near.first_t_s();
+    v.closest_neighbour_m = closest_.of(t.index);
     r.vehicles.push_back(std::move(v));
   }
   return r;

@@ -19,6 +19,7 @@
 #include "plume_msgs/msg/SourceDeclaration.h"
 #include "plume_msgs/msg/VehicleAnnounce.h"
 #include "plume_msgs/msg/VehicleState.h"
+#include "scenarios/closest_approach.h"
 #include "scenarios/run_result.h"
 #include "scenarios/scoring.h"
 
@@ -73,6 +74,7 @@ class RunRecorder final : public components::Component {
     std::map<std::uint32_t, plume_msgs::msg::SensorReading> pending_samples;
     std::uint32_t last_period = 0;
     bool has_state = false;
+    std::size_t index = 0;  // in config_.vehicles
   };
   Track* track(const std::string& id);
   void on_state(const plume_msgs::msg::VehicleState& s);
@@ -80,9 +82,14 @@ class RunRecorder final : public components::Component {
   double mission_t(double world_t_s) const;
   void trace_period(Track& t, std::uint32_t period);
   void maybe_finish();
+  void observe_separation(const Track& t, const plume_msgs::msg::VehicleState& s);
 
   RunRecorderConfig config_;
   std::map<std::string, Track> tracks_;
+  ClosestApproach closest_;
+  // Each vehicle's poses of a period, by period, until every vehicle still
+  // running has answered it (answers of one period arrive in any order).
+  std::map<std::uint32_t, std::vector<std::pair<std::size_t, std::vector<Eigen::Vector2d>>>> period_tracks_;
   double end_t_s_ = 0.0;
   bool run_over_ = false;         // the world reported the end
   std::uint32_t final_period_ = 0;

@@ -41,6 +41,8 @@ void to_json(nlohmann::json& j, const RunResult& r) {
     jv["mission_complete"] = v.mission_complete;
     jv["lost"] = v.lost;
     jv["end_t_s"] = v.end_t_s;
+    jv["closest_neighbour_m"] =
+        v.closest_neighbour_m ? nlohmann::json(*v.closest_neighbour_m) : nlohmann::json(nullptr);
     jv["trace"] = trace_rows(v.trace);
     vehicles.push_back(std::move(jv));
   }
@@ -62,6 +64,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     v.mission_complete = jv.at("mission_complete").get<bool>();
     v.lost = jv.at("lost").get<bool>();
     v.end_t_s = jv.at("end_t_s").get<double>();
+    const auto& closest = jv.at("closest_neighbour_m");
+    if (!closest.is_null()) v.closest_neighbour_m = closest.get<double>();
     v.trace = trace_points(jv.at("trace"));
     r.vehicles.push_back(std::move(v));
   }

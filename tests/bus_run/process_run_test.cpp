@@ -67,6 +67,8 @@ void expect_equal_runs(const std::string& path, std::uint32_t offset, std::size_
     for (std::size_t v = 0; v < local.vehicles.size(); ++v) {
       EXPECT_GT(local.vehicles[v].trace.size(), min_trace_points);
       EXPECT_FALSE(across.vehicles[v].lost);
+      // With company the closest approach is measured (and compared below).
+      EXPECT_EQ(local.vehicles[v].closest_neighbour_m.has_value(), s.vehicles.size() > 1);
     }
     SCOPED_TRACE("run " + std::to_string(i));
     testing::expect_same_run(local, across);
@@ -93,7 +95,7 @@ TEST(ProcessRun, ThreeVehiclesAcrossProcessesEqualInProcessBus) {
 TEST(ProcessRun, ThirtyTwoVehiclesAcrossProcessesEqualInProcessBus) {
   nlohmann::json vehicles = nlohmann::json::array();
   for (int i = 0; i < 32; ++i) {
-    char id[8];
+    char id[16];
     std::snprintf(id, sizeof id, "auv%02d", i);
     vehicles.push_back({{"id", id}, {"home_m", {60.0 + 5.0 * (i % 8), -42.0 + 12.0 * (i / 8)}}});
   }

@@ -1,13 +1,16 @@
 // The swarm scorer: the geometric median on hand-computed sets, per-run swarm
 // scores (first time, best, mean, consensus) and their summary, and the
-// summary.json / table.md sections they fill.
+// summary.json / table.md sections they fill; the swarm's clock, its closest
+// approach and swarm.jsonl.
 #include "scenarios/swarm_scoring.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scenarios/closest_approach.h"
 #include "scenarios/results_summary.h"
+#include "scenarios/results_swarm.h"
 #include "scenarios/results_table.h"
 #include "scenarios/scoring.h"
 
@@ -100,7 +103,7 @@ TEST(SwarmScoring, PerRunFirstBestMeanAndConsensusPerDeclaratorAndOverAll) {
 
   const SwarmRunScore& all = r[0];
   EXPECT_EQ(all.declarations, 4u);
-  EXPECT_DOUBLE_EQ(*all.first_t_s, 180.0);  // the spurious one counts: it was a declaration
+  EXPECT_DOUBLE_EQ(*all.first_from_home_s, 180.0);  // the spurious one counts: it was a declaration
   EXPECT_DOUBLE_EQ(*all.best_error_m, 1.0);
   EXPECT_DOUBLE_EQ(*all.mean_error_m, (5.0 + 1.0 + 1.0 + 50.0) / 4.0);
   // Median of (3,4), (1,0), (0,1), (30,40): at (3,4) the unit pulls toward the
@@ -120,12 +123,12 @@ TEST(SwarmScoring, PerRunFirstBestMeanAndConsensusPerDeclaratorAndOverAll) {
   const SwarmRunScore& f = r[2];
   EXPECT_EQ(f.declarations, 1u);
   EXPECT_EQ(*f.consensus_d_m, V(1, 0));
-  EXPECT_DOUBLE_EQ(*f.first_t_s, 300.0);
+  EXPECT_DOUBLE_EQ(*f.first_from_home_s, 300.0);
 
   for (std::size_t i = 3; i < 6; ++i) {
     EXPECT_EQ(r[i].run, 1u);
     EXPECT_EQ(r[i].declarations, 0u);
-    EXPECT_FALSE(r[i].first_t_s || r[i].best_error_m || r[i].consensus_error_m);
+    EXPECT_FALSE(r[i].first_from_home_s || r[i].best_error_m || r[i].consensus_error_m);
   }
 }
 
@@ -142,12 +145,12 @@ TEST(SwarmScoring, SummaryRatesAreOfAllRunsAndMeansOfRunsWithADeclaration) {
   EXPECT_EQ(t.best_success, 1u);
   EXPECT_DOUBLE_EQ(*t.mean_consensus_error_m, 5.0);
   EXPECT_DOUBLE_EQ(*t.mean_best_error_m, 1.0);
-  EXPECT_DOUBLE_EQ(*t.mean_first_declaration_t_s, 180.0);
+  EXPECT_DOUBLE_EQ(*t.mean_first_from_home_s, 180.0);
   // A 10 m consensus error is a success (closed bound), just past it is not.
   SwarmRunScore edge;
   edge.declarator = "x";
   edge.declarations = 1;
-  edge.first_t_s = 1.0;
+  edge.first_from_home_s = 1.0;
   edge.best_error_m = edge.mean_error_m = edge.consensus_error_m = 10.0;
   EXPECT_EQ(summarize_swarm({edge})[0].second.consensus_success, 1u);
   edge.consensus_error_m = std::nextafter(10.0, 11.0);
@@ -169,7 +172,7 @@ TEST(SwarmScoring, OnlyScenariosWithSeveralVehiclesGetASwarmSection) {
   const SwarmSummary back = swarm_summary_from_json(nlohmann::json::parse(j["swarm"]["siz_t"].dump()));
   EXPECT_EQ(back.consensus_success, g.swarm[1].second.consensus_success);
   EXPECT_EQ(back.mean_consensus_error_m, g.swarm[1].second.mean_consensus_error_m);
-  EXPECT_FALSE(back.mean_first_declaration_t_s != g.swarm[1].second.mean_first_declaration_t_s);
+  EXPECT_FALSE(back.mean_first_from_home_s != g.swarm[1].second.mean_first_from_home_s);
   EXPECT_FALSE(summary_file_json(summarize_grouped({declared(0, "a", "siz_t", 1.0, V(1, 0))}), info).contains("swarm"));
 
   TableInfo table;
@@ -179,6 +182,74 @@ TEST(SwarmScoring, OnlyScenariosWithSeveralVehiclesGetASwarmSection) {
   EXPECT_NE(md.find("| all declarators | 1 of 2 (50.00 %) | 4 | 1 of 2 (50.00 %) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| SIZ_T | 1 of 2 (50.00 %) | 3 | 1 of 2 (50.00 %) | 5.00 m | 1 of 2 (50.00 %) | 1.00 m |"),
             std::string::npos) << md;
+}
+
+// One clock: a vehicle that never declared but came near first starts the
+// swarm's T_D; the time from leaving home is the earliest declaration itself.
+TEST(SwarmScoring, FirstDeclarationOnBothClocksOfThePerVehicleRows) {
+  std::vector<Score> s = {declared(0, "a", "siz_f", 300.0, V(1, 0)), declared(0, "b", "siz_f", 250.0, V(2, 0)),
+                          none(0, "c", "siz_f")};
+  s[0].near_source_t_s = 120.0;
+  s[1].near_source_t_s = 200.0;
+  s[2].near_source_t_s = 90.0;  // c was near first, then lost the plume
+  const std::vector<SwarmRunScore> r = score_swarm_runs(s);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_DOUBLE_EQ(*r[0].first_from_home_s, 250.0);
+  EXPECT_DOUBLE_EQ(*r[0].near_source_t_s, 90.0);
+  EXPECT_DOUBLE_EQ(*r[0].first_t_d_s, 160.0);
+  // Nobody near by the first declaration: no T_D, the time from home stays.
+  for (Score& x : s) x.near_source_t_s = 400.0;
+  const SwarmRunScore late = score_swarm_runs(s)[0];
+  EXPECT_FALSE(late.first_t_d_s);
+  EXPECT_DOUBLE_EQ(*late.first_from_home_s, 250.0);
+  const SwarmSummary m = summarize_swarm(score_swarm_runs(s))[0].second;
+  EXPECT_FALSE(m.mean_first_t_d_s);
+  EXPECT_DOUBLE_EQ(*m.mean_first_from_home_s, 250.0);
+}
+
+TEST(SwarmScoring, ClosestApproachIsTheRunsLeastAndRunsBelowTheSeparationAreCounted) {
+  std::vector<Score> s;
+  const double closest[3][2] = {{7.0, 9.0}, {4.99, 6.0}, {5.0, 5.0}};  // per run, vehicles a and b
+  for (std::uint32_t run = 0; run < 3; ++run) {
+    for (int v = 0; v < 2; ++v) {
+      Score x = none(run, v ? "b" : "a", "siz_f");
+      x.closest_neighbour_m = closest[run][v];
+      s.push_back(x);
+    }
+  }
+  const std::vector<SwarmRunScore> r = score_swarm_runs(s);
+  EXPECT_DOUBLE_EQ(*r[0].closest_approach_m, 7.0);
+  EXPECT_DOUBLE_EQ(*r[2].closest_approach_m, 4.99);
+  const SwarmSummary m = summarize_swarm(r, 10.0, 5.0)[0].second;
+  EXPECT_EQ(m.runs_with_closest_approach, 3u);
+  EXPECT_EQ(m.runs_below_min_separation, 1u);  // exactly 5 m is not below
+  EXPECT_DOUBLE_EQ(m.below_min_separation_rate, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(*m.min_closest_approach_m, 4.99);
+  EXPECT_DOUBLE_EQ(*m.mean_closest_approach_m, (7.0 + 4.99 + 5.0) / 3.0);
+  EXPECT_EQ(summarize_swarm(r, 10.0, 6.0)[0].second.runs_below_min_separation, 2u);  // 7 m is not
+
+  const auto line = nlohmann::json::parse(swarm_run_to_json_line(r[2], LineIdentity{"abc", 7}, 5.0));
+  EXPECT_EQ(line.at("scenario_digest"), "abc");
+  EXPECT_EQ(line.at("master_seed"), 7u);
+  EXPECT_EQ(line.at("run"), 1u);
+  EXPECT_EQ(line.at("declarator"), kAllDeclarators);
+  EXPECT_DOUBLE_EQ(line.at("closest_approach_m").get<double>(), 4.99);
+  EXPECT_TRUE(line.at("below_min_separation").get<bool>());
+  EXPECT_TRUE(line.at("first_from_home_s").is_null());
+}
+
+TEST(ClosestApproach, TheLeastDistanceAtTheSameStepForBothVehiclesOfAPair) {
+  ClosestApproach c(3);
+  const V a[3] = {V(0, 0), V(1, 0), V(2, 0)};
+  const V b[3] = {V(0, 10), V(1, 3), V(0, 0)};  // (0,0) meets a only at another step
+  const V far[3] = {V(50, 0), V(50, 0), V(50, 0)};
+  c.observe_pair(0, 1, a, b, 3);
+  EXPECT_DOUBLE_EQ(*c.of(0), 2.0);  // step 2: (2,0) vs (0,0)
+  EXPECT_DOUBLE_EQ(*c.of(1), 2.0);
+  EXPECT_FALSE(c.of(2));
+  c.observe_pair(0, 2, a, far, 3);
+  EXPECT_DOUBLE_EQ(*c.of(0), 2.0);
+  EXPECT_DOUBLE_EQ(*c.of(2), 48.0);
 }
 
 }  // namespace
