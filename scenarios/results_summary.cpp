@@ -162,6 +162,12 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_consensus_error_m = get_opt(j, "mean_consensus_error_m");
   m.mean_best_error_m = get_opt(j, "mean_best_error_m");
   m.mean_error_m = get_opt(j, "mean_error_m");
+  // Folders written before the swarm's one clock named the time from leaving
+  // home mean_first_declaration_t_s and had no separation figures.
+  if (!j.contains("mean_first_from_home_s")) {
+    m.mean_first_from_home_s = get_opt(j, "mean_first_declaration_t_s");
+    return m;
+  }
   m.mean_first_from_home_s = get_opt(j, "mean_first_from_home_s");
   m.mean_first_t_d_s = get_opt(j, "mean_first_t_d_s");
   m.min_separation_m = j.at("min_separation_m").get<double>();

@@ -110,56 +110,51 @@ std::pair<double, double> run_inprocess(const std::string& scenario) {
   return {r.end_t_s, wall};
 }
 
-void BM_ThreeVehiclesFourProcesses(benchmark::State& state) {
-  const double period_s = state.range(0) / 100.0;
-  const std::string scenario = scenario_file(period_s);
+// Simulated and wall seconds summed over the iterations, across processes
+// (dds) and on the in-process bus; false if the world process failed.
+struct Totals {
   double sim = 0, wall = 0, ip_sim = 0, ip_wall = 0;
+};
+
+bool measure(benchmark::State& state, const std::string& scenario, Totals& t) {
   for (auto _ : state) {
     const auto [s, w] = run_processes(scenario, 150 + static_cast<std::uint32_t>(getpid() % 50));
     if (w <= 0) {
       state.SkipWithError("the world process failed");
-      return;
+      return false;
     }
-    sim += s;
-    wall += w;
+    t.sim += s;
+    t.wall += w;
     state.SetIterationTime(w);
     const auto [s2, w2] = run_inprocess(scenario);
-    ip_sim += s2;
-    ip_wall += w2;
+    t.ip_sim += s2;
+    t.ip_wall += w2;
   }
+  state.counters["sim_s_per_wall_s_dds"] = t.sim / t.wall;
+  state.counters["sim_s_per_wall_s_inprocess"] = t.ip_sim / t.ip_wall;
+  return true;
+}
+
+void BM_ThreeVehiclesFourProcesses(benchmark::State& state) {
+  const double period_s = state.range(0) / 100.0;
+  Totals t;
+  if (!measure(state, scenario_file(period_s), t)) return;
   state.counters["control_period_s"] = period_s;
-  state.counters["sim_s_per_wall_s_dds"] = sim / wall;
-  state.counters["sim_s_per_wall_s_inprocess"] = ip_sim / ip_wall;
-  state.counters["inprocess_over_dds"] = (ip_sim / ip_wall) / (sim / wall);
+  state.counters["inprocess_over_dds"] = (t.ip_sim / t.ip_wall) / (t.sim / t.wall);
 }
 BENCHMARK(BM_ThreeVehiclesFourProcesses)->Arg(10)->Arg(1)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 
 // Simulated mission seconds per wall second with n vehicles (control period
 // 0.1 s), each in its own process over DDS shared memory and all on the
-// in-process bus; wall_ms_per_vehicle_s is the wall time one vehicle adds to
-// a simulated second (wall / simulated / n).
+// in-process bus; *_wall_ms_per_vehicle_sim_s is the wall time one vehicle
+// adds to a simulated second (wall / simulated / n).
 void BM_SwarmScale(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const std::string scenario = swarm_file(n, 60.0);
-  double sim = 0, wall = 0, ip_sim = 0, ip_wall = 0;
-  for (auto _ : state) {
-    const auto [s, w] = run_processes(scenario, 150 + static_cast<std::uint32_t>(getpid() % 50));
-    if (w <= 0) {
-      state.SkipWithError("the world process failed");
-      return;
-    }
-    sim += s;
-    wall += w;
-    state.SetIterationTime(w);
-    const auto [s2, w2] = run_inprocess(scenario);
-    ip_sim += s2;
-    ip_wall += w2;
-  }
+  Totals t;
+  if (!measure(state, swarm_file(n, 60.0), t)) return;
   state.counters["vehicles"] = n;
-  state.counters["sim_s_per_wall_s_dds"] = sim / wall;
-  state.counters["sim_s_per_wall_s_inprocess"] = ip_sim / ip_wall;
-  state.counters["dds_wall_ms_per_vehicle_sim_s"] = 1000.0 * wall / sim / n;
-  state.counters["inprocess_wall_ms_per_vehicle_sim_s"] = 1000.0 * ip_wall / ip_sim / n;
+  state.counters["dds_wall_ms_per_vehicle_sim_s"] = 1000.0 * t.wall / t.sim / n;
+  state.counters["inprocess_wall_ms_per_vehicle_sim_s"] = 1000.0 * t.ip_wall / t.ip_sim / n;
 }
 BENCHMARK(BM_SwarmScale)->Arg(1)->Arg(3)->Arg(10)->Arg(32)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 
@@ -41,6 +42,7 @@ RunResult fake_run(const Scenario& s, std::uint32_t index, std::uint64_t seed, c
     const double e = static_cast<double>(seed % 1300) / 100.0;  // 0 .. 13 m off the source
     out.first_near_source_t_s = 100.0 + static_cast<double>(seed % 7);
     out.lcdps = {{90.0, {30.0, 1.0}, 0.0}};
+    out.closest_neighbour_m = 3.0 + static_cast<double>(seed % 5);  // 3 .. 7 m: some below 5 m
     for (const std::string& d : out.declarators) {
       if (seed % 11 == 0) continue;  // some never declare
       out.declarations.push_back({d, 250.0 + static_cast<double>(seed % 100), {20.0 + e, 0.0}, 6});
@@ -116,6 +118,10 @@ TEST(BatchRunner, ResumeAfterAnInterruptionLosesAndDuplicatesNothing) {
   EXPECT_EQ(r.runs_resumed, 23u);
   EXPECT_EQ(r.runs_executed, 17u);
   EXPECT_EQ(slurp(dir / "resumed" / "runs.jsonl"), slurp(dir / "whole" / "runs.jsonl"));
+  // swarm.jsonl comes from the lines on disk: one per (run, group), as a batch never interrupted.
+  const std::string swarm = slurp(dir / "whole" / "swarm.jsonl");
+  EXPECT_EQ(std::count(swarm.begin(), swarm.end(), '\n'), 40 * 3);  // all_declarators, siz_t, siz_f
+  EXPECT_EQ(slurp(dir / "resumed" / "swarm.jsonl"), swarm);
 
   // A complete folder resumes to itself without running anything.
   const BatchResult again = run_batch(s, options(dir / "resumed", 2), [](auto&&...) -> RunResult {
@@ -167,6 +173,9 @@ TEST(BatchRunner, MergedShardsEqualTheUnshardedBatch) {
   EXPECT_EQ(a.at("declarators"), m.at("declarators"));
   EXPECT_EQ(a.at("vehicles"), m.at("vehicles"));
   EXPECT_EQ(a.at("runs"), m.at("runs"));
+  EXPECT_EQ(a.at("swarm"), m.at("swarm"));
+  EXPECT_EQ(slurp(dir / "merged" / "swarm.jsonl"), slurp(dir / "all" / "swarm.jsonl"));
+  EXPECT_GT(a.at("swarm").at("all_declarators").at("runs_below_min_separation").get<int>(), 0);
 }
 
 TEST(BatchRunner, ShardArgumentIsChecked) {

@@ -173,6 +173,17 @@ TEST(SwarmScoring, OnlyScenariosWithSeveralVehiclesGetASwarmSection) {
   EXPECT_EQ(back.consensus_success, g.swarm[1].second.consensus_success);
   EXPECT_EQ(back.mean_consensus_error_m, g.swarm[1].second.mean_consensus_error_m);
   EXPECT_FALSE(back.mean_first_from_home_s != g.swarm[1].second.mean_first_from_home_s);
+  // A summary.json from before the one clock is still read (plume report of an old folder).
+  auto old = nlohmann::json::parse(j["swarm"]["siz_t"].dump());
+  old["mean_first_declaration_t_s"] = 180.0;
+  for (const char* key : {"mean_first_from_home_s", "mean_first_t_d_s", "min_separation_m", "runs_with_closest_approach",
+                          "min_closest_approach_m", "mean_closest_approach_m", "runs_below_min_separation",
+                          "below_min_separation_rate"}) {
+    old.erase(key);
+  }
+  const SwarmSummary from_old = swarm_summary_from_json(old);
+  EXPECT_DOUBLE_EQ(*from_old.mean_first_from_home_s, 180.0);
+  EXPECT_FALSE(from_old.min_closest_approach_m);
   EXPECT_FALSE(summary_file_json(summarize_grouped({declared(0, "a", "siz_t", 1.0, V(1, 0))}), info).contains("swarm"));
 
   TableInfo table;
