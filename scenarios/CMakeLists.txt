@@ -22,6 +22,7 @@ add_library(plume_scenarios STATIC
   shard_from_environment.cpp
   lcdp_statistics.cpp
   swarm_scoring.cpp
+  closest_approach.cpp
   scenario.cpp
   schema_check.cpp
   scenario_loader.cpp
@@ -34,6 +35,7 @@ add_library(plume_scenarios STATIC
   json_depth.cpp
   work_limits.cpp
   results_summary.cpp
+  results_swarm.cpp
   results_table.cpp
   results_trace.cpp
   progress.cpp
