@@ -20,7 +20,9 @@ nlohmann::ordered_json interval_json(const std::optional<Interval>& v) {
   return v ? nlohmann::ordered_json::array({v->lo, v->hi}) : nlohmann::ordered_json(nullptr);
 }
 
+// Absent in folders written before intervals were reported: none.
 std::optional<Interval> get_interval(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key)) return std::nullopt;
   const auto& v = j.at(key);
   if (v.is_null()) return std::nullopt;
   if (!v.is_array() || v.size() != 2) throw std::runtime_error(std::string(key) + ": expected [lo, hi] or null");
@@ -134,19 +136,28 @@ nlohmann::ordered_json swarm_summary_to_json(const SwarmSummary& m) {
   j["declarations"] = m.declarations;
   j["consensus_success"] = m.consensus_success;
   j["consensus_success_rate"] = m.consensus_success_rate;
+  j["consensus_success_rate_ci95"] = interval_json(m.consensus_success_rate_ci95);
   j["best_success"] = m.best_success;
   j["best_success_rate"] = m.best_success_rate;
+  j["best_success_rate_ci95"] = interval_json(m.best_success_rate_ci95);
   j["mean_consensus_error_m"] = opt(m.mean_consensus_error_m);
+  j["mean_consensus_error_m_ci95"] = interval_json(m.mean_consensus_error_m_ci95);
   j["mean_best_error_m"] = opt(m.mean_best_error_m);
+  j["mean_best_error_m_ci95"] = interval_json(m.mean_best_error_m_ci95);
   j["mean_error_m"] = opt(m.mean_error_m);
+  j["mean_error_m_ci95"] = interval_json(m.mean_error_m_ci95);
   j["mean_first_from_home_s"] = opt(m.mean_first_from_home_s);
+  j["mean_first_from_home_s_ci95"] = interval_json(m.mean_first_from_home_s_ci95);
   j["mean_first_t_d_s"] = opt(m.mean_first_t_d_s);
+  j["mean_first_t_d_s_ci95"] = interval_json(m.mean_first_t_d_s_ci95);
   j["min_separation_m"] = m.min_separation_m;
   j["runs_with_closest_approach"] = m.runs_with_closest_approach;
   j["min_closest_approach_m"] = opt(m.min_closest_approach_m);
   j["mean_closest_approach_m"] = opt(m.mean_closest_approach_m);
+  j["mean_closest_approach_m_ci95"] = interval_json(m.mean_closest_approach_m_ci95);
   j["runs_below_min_separation"] = m.runs_below_min_separation;
   j["below_min_separation_rate"] = m.below_min_separation_rate;
+  j["below_min_separation_rate_ci95"] = interval_json(m.below_min_separation_rate_ci95);
   return j;
 }
 
@@ -176,6 +187,15 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_closest_approach_m = get_opt(j, "mean_closest_approach_m");
   m.runs_below_min_separation = j.at("runs_below_min_separation").get<std::uint32_t>();
   m.below_min_separation_rate = j.at("below_min_separation_rate").get<double>();
+  m.consensus_success_rate_ci95 = get_interval(j, "consensus_success_rate_ci95");
+  m.best_success_rate_ci95 = get_interval(j, "best_success_rate_ci95");
+  m.below_min_separation_rate_ci95 = get_interval(j, "below_min_separation_rate_ci95");
+  m.mean_consensus_error_m_ci95 = get_interval(j, "mean_consensus_error_m_ci95");
+  m.mean_best_error_m_ci95 = get_interval(j, "mean_best_error_m_ci95");
+  m.mean_error_m_ci95 = get_interval(j, "mean_error_m_ci95");
+  m.mean_first_from_home_s_ci95 = get_interval(j, "mean_first_from_home_s_ci95");
+  m.mean_first_t_d_s_ci95 = get_interval(j, "mean_first_t_d_s_ci95");
+  m.mean_closest_approach_m_ci95 = get_interval(j, "mean_closest_approach_m_ci95");
   return m;
 }
 

@@ -121,15 +121,19 @@ constexpr const char* kSwarmHeader =
     "| Closest approach (least; mean) | Runs below the minimum separation |\n"
     "|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-std::string opt_s(const std::optional<double>& v) { return v ? fmt("%.2f s", *v) : std::string("–"); }
 
 std::string swarm_line(const std::string& label, const SwarmSummary& m) {
   return "| " + label + " | " + count_of(m.runs_declared, m.runs) + " | " + std::to_string(m.declarations) +
-         " | " + count_of(m.consensus_success, m.runs) + " | " + opt_m(m.mean_consensus_error_m) + " | " +
-         count_of(m.best_success, m.runs) + " | " + opt_m(m.mean_best_error_m) + " | " +
-         opt_m(m.mean_error_m) + " | T̄_D = " + opt_s(m.mean_first_t_d_s) + "; from leaving home " +
-         opt_s(m.mean_first_from_home_s) + " | " + opt_m(m.min_closest_approach_m) + "; " +
-         opt_m(m.mean_closest_approach_m) + " | " + count_of(m.runs_below_min_separation, m.runs_with_closest_approach) +
+         " | " + count_of(m.consensus_success, m.runs, m.consensus_success_rate_ci95) + " | " +
+         mean_with_ci("%.2f m", m.mean_consensus_error_m, m.mean_consensus_error_m_ci95) + " | " +
+         count_of(m.best_success, m.runs, m.best_success_rate_ci95) + " | " +
+         mean_with_ci("%.2f m", m.mean_best_error_m, m.mean_best_error_m_ci95) + " | " +
+         mean_with_ci("%.2f m", m.mean_error_m, m.mean_error_m_ci95) + " | T̄_D = " +
+         mean_with_ci("%.2f s", m.mean_first_t_d_s, m.mean_first_t_d_s_ci95) + "; from leaving home " +
+         mean_with_ci("%.2f s", m.mean_first_from_home_s, m.mean_first_from_home_s_ci95) + " | " +
+         opt_m(m.min_closest_approach_m) + "; " +
+         mean_with_ci("%.2f m", m.mean_closest_approach_m, m.mean_closest_approach_m_ci95) + " | " +
+         count_of(m.runs_below_min_separation, m.runs_with_closest_approach, m.below_min_separation_rate_ci95) +
          " below " + fmt("%.1f m", m.min_separation_m) + " |\n";
 }
 

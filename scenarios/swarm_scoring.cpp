@@ -1,4 +1,6 @@
 #include "scenarios/swarm_scoring.h"
+
+#include "scenarios/confidence.h"
 #include "scenarios/named_groups.h"
 
 #include <algorithm>
@@ -108,8 +110,7 @@ std::vector<SwarmRunScore> score_swarm_runs(const std::vector<Score>& scores) {
 std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vector<SwarmRunScore>& runs,
                                                                   double success_radius_m, double min_separation_m) {
   struct Sums {
-    double consensus_m = 0.0, best_m = 0.0, mean_m = 0.0, first_s = 0.0, first_t_d_s = 0.0, closest_m = 0.0;
-    std::uint32_t t_d_runs = 0;
+    MeanAccumulator consensus_m, best_m, mean_m, first_s, first_t_d_s, closest_m;
   };
   std::vector<std::pair<std::string, SwarmSummary>> out;
   std::vector<std::pair<std::string, Sums>> sums;
@@ -120,7 +121,7 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
     m.min_separation_m = min_separation_m;
     if (r.closest_approach_m) {
       ++m.runs_with_closest_approach;
-      s.closest_m += *r.closest_approach_m;
+      s.closest_m.add(*r.closest_approach_m);
       keep_min(m.min_closest_approach_m, r.closest_approach_m);
       m.runs_below_min_separation += *r.closest_approach_m < min_separation_m ? 1U : 0U;
     }
@@ -129,30 +130,34 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
     m.declarations += r.declarations;
     m.consensus_success += *r.consensus_error_m <= success_radius_m ? 1U : 0U;
     m.best_success += *r.best_error_m <= success_radius_m ? 1U : 0U;
-    s.consensus_m += *r.consensus_error_m;
-    s.best_m += *r.best_error_m;
-    s.mean_m += *r.mean_error_m;
-    s.first_s += *r.first_from_home_s;
-    if (r.first_t_d_s) {
-      s.first_t_d_s += *r.first_t_d_s;
-      ++s.t_d_runs;
-    }
+    s.consensus_m.add(*r.consensus_error_m);
+    s.best_m.add(*r.best_error_m);
+    s.mean_m.add(*r.mean_error_m);
+    s.first_s.add(*r.first_from_home_s);
+    if (r.first_t_d_s) s.first_t_d_s.add(*r.first_t_d_s);
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     SwarmSummary& m = out[i].second;
     const Sums& s = sums[i].second;
     m.consensus_success_rate = m.runs ? static_cast<double>(m.consensus_success) / m.runs : 0.0;
     m.best_success_rate = m.runs ? static_cast<double>(m.best_success) / m.runs : 0.0;
-    if (m.runs_declared) {
-      m.mean_consensus_error_m = s.consensus_m / m.runs_declared;
-      m.mean_best_error_m = s.best_m / m.runs_declared;
-      m.mean_error_m = s.mean_m / m.runs_declared;
-      m.mean_first_from_home_s = s.first_s / m.runs_declared;
-    }
-    if (s.t_d_runs) m.mean_first_t_d_s = s.first_t_d_s / s.t_d_runs;
+    m.consensus_success_rate_ci95 = wilson_interval(m.consensus_success, m.runs);
+    m.best_success_rate_ci95 = wilson_interval(m.best_success, m.runs);
+    m.mean_consensus_error_m = s.consensus_m.mean();
+    m.mean_consensus_error_m_ci95 = s.consensus_m.interval();
+    m.mean_best_error_m = s.best_m.mean();
+    m.mean_best_error_m_ci95 = s.best_m.interval();
+    m.mean_error_m = s.mean_m.mean();
+    m.mean_error_m_ci95 = s.mean_m.interval();
+    m.mean_first_from_home_s = s.first_s.mean();
+    m.mean_first_from_home_s_ci95 = s.first_s.interval();
+    m.mean_first_t_d_s = s.first_t_d_s.mean();
+    m.mean_first_t_d_s_ci95 = s.first_t_d_s.interval();
     if (m.runs_with_closest_approach) {
-      m.mean_closest_approach_m = s.closest_m / m.runs_with_closest_approach;
+      m.mean_closest_approach_m = s.closest_m.mean();
+      m.mean_closest_approach_m_ci95 = s.closest_m.interval();
       m.below_min_separation_rate = static_cast<double>(m.runs_below_min_separation) / m.runs_with_closest_approach;
+      m.below_min_separation_rate_ci95 = wilson_interval(m.runs_below_min_separation, m.runs_with_closest_approach);
     }
   }
   return out;

@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "scenarios/confidence.h"
 #include "scenarios/score.h"
 
 namespace plume::scenarios {
@@ -95,6 +96,10 @@ struct SwarmSummary {
   std::optional<double> min_closest_approach_m, mean_closest_approach_m;
   std::uint32_t runs_below_min_separation = 0;  // closest approach < min_separation_m
   double below_min_separation_rate = 0.0;       // of runs_with_closest_approach
+  // 95 % intervals (confidence.h): Wilson for the rates, Student t for the means.
+  std::optional<Interval> consensus_success_rate_ci95, best_success_rate_ci95, below_min_separation_rate_ci95;
+  std::optional<Interval> mean_consensus_error_m_ci95, mean_best_error_m_ci95, mean_error_m_ci95;
+  std::optional<Interval> mean_first_from_home_s_ci95, mean_first_t_d_s_ci95, mean_closest_approach_m_ci95;
 };
 
 // Groups as score_swarm_runs(); success within `success_radius_m` (10 m).
