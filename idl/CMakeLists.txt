@@ -40,6 +40,10 @@ plume_generate_package(plume_msgs "${plume_flags}" gen_sources)
 # ROS 2's own types (rt/clock) always carry ROS 2 type names.
 plume_generate_package(builtin_interfaces -typeros2 gen_sources)
 plume_generate_package(rosgraph_msgs -typeros2 gen_sources)
+# Clock.h includes builtin_interfaces/msg/Time.h, which another command
+# generates: without this a fresh -j2 build may compile Clock.cxx first.
+set_source_files_properties(${gen_root}/rosgraph_msgs/msg/Clock.cxx ${gen_root}/rosgraph_msgs/msg/ClockPubSubTypes.cxx
+  PROPERTIES OBJECT_DEPENDS ${gen_root}/builtin_interfaces/msg/Time.h)
 
 add_library(plume_msgs STATIC ${gen_sources})
 target_include_directories(plume_msgs SYSTEM PUBLIC ${gen_root} ${gen_root}/plume_msgs/msg)
