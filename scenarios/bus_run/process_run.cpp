@@ -20,6 +20,10 @@ namespace plume::scenarios {
 
 namespace fs = std::filesystem;
 
+namespace {
+constexpr auto kSecureStartGap = std::chrono::milliseconds(300);
+}  // namespace
+
 std::string self_executable() { return fs::read_symlink("/proc/self/exe").string(); }
 
 RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario, std::uint32_t run_index,
@@ -56,10 +60,20 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
   auto world_argv = common("world");
   world_argv.insert(world_argv.end(), {"--answer-timeout", std::to_string(o.answer_timeout_s)});
 
+  // Under DDS Security two Fast DDS 2.9 participants that discover each other
+  // at the same instant sometimes never finish their authentication
+  // handshake (measured by hand: 2 runs of 12 stalled with every process
+  // started at once, 0 of 15 with 300 ms between starts), so secure runs start
+  // their processes a moment apart.
+  const auto pause = [&] {
+    if (!o.security_dir.empty()) std::this_thread::sleep_for(kSecureStartGap);
+  };
   components::ChildProcess scorer(score_argv);
+  pause();
   components::ChildProcess world(world_argv);
   std::vector<std::unique_ptr<components::ChildProcess>> vehicles;
   for (const auto& v : scenario.vehicles) {
+    pause();
     auto argv = common("vehicle");
     argv.insert(argv.end(), {"--id", v.id});
     vehicles.push_back(std::make_unique<components::ChildProcess>(argv));
@@ -96,7 +110,12 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
 
   std::ifstream in(result_file);
   if (!in) throw std::runtime_error(what + ": the scorer wrote no result to " + result_file.string());
-  return nlohmann::json::parse(in).get<RunResult>();
+  try {
+    return nlohmann::json::parse(in).get<RunResult>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(what + ": the scorer's result " + result_file.string() + " is not a run result: " +
+                             e.what());
+  }
 }
 
 }  // namespace plume::scenarios

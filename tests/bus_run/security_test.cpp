@@ -185,12 +185,7 @@ TEST_F(SecureRunTest, SecureRunEqualsThePlainRun) {
   EXPECT_EQ(lines(secure), lines(plain));
 }
 
-// DISABLED: with a hostile peer beside it, a secure run on this 2-core machine
-// often never starts (every component: "nothing heard from the run for 10 s";
-// 5 of 8 runs of this suite failed one of these two tests, also on the branch
-// that introduced them). Until the cause is found these two attack tests are
-// run by hand: build/bin/security_tests --gtest_also_run_disabled_tests.
-TEST_F(SecureRunTest, DISABLED_ParticipantWithoutCredentialsNeitherDiscoversNorInjects) {
+TEST_F(SecureRunTest, ParticipantWithoutCredentialsNeitherDiscoversNorInjects) {
   const RunResult undisturbed = run(options(83, true));
   RunResult attacked;
   const std::string report = run_beside_hostile(84, {"auv1"}, attacked);
@@ -203,12 +198,7 @@ TEST_F(SecureRunTest, DISABLED_ParticipantWithoutCredentialsNeitherDiscoversNorI
   EXPECT_NE(report.find("run_info received 0"), std::string::npos) << report;
 }
 
-// DISABLED: with a hostile peer beside it, a secure run on this 2-core machine
-// often never starts (every component: "nothing heard from the run for 10 s";
-// 5 of 8 runs of this suite failed one of these two tests, also on the branch
-// that introduced them). Until the cause is found these two attack tests are
-// run by hand: build/bin/security_tests --gtest_also_run_disabled_tests.
-TEST_F(SecureRunTest, DISABLED_VehicleCredentialsCannotSpeakForAnotherVehicleNorPublishWorldTopics) {
+TEST_F(SecureRunTest, VehicleCredentialsCannotSpeakForAnotherVehicleNorPublishWorldTopics) {
   const RunResult undisturbed = run(options(85, true));
   // auv1's credentials, in auv1's own partition, forging auv2's answers and declarations.
   RunResult attacked;

@@ -14,7 +14,13 @@
                     reader keeps all until taken; the writer keeps the last 32
                     per instance (lock-step has one in flight per vehicle) so
                     unacknowledged samples cannot fill the shared-memory segment.
-    plume_latched   reliable, transient-local: RunInfo, for late joiners.
+    plume_latched   reliable, transient-local: RunInfo, RunStatus, VehicleAnnounce,
+                    for late joiners. The writer keeps its last sample; the
+                    reader keeps all until taken: the topics are unkeyed, so a
+                    reader's KEEP_LAST 1 would hold one sample for all writers
+                    together, and of several announces matched at once (two
+                    vehicles, a scorer, any other peer) all but the last
+                    would be lost and the run would never start.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -108,7 +114,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
       </topic>
     </data_reader>
   </profiles>
