@@ -19,12 +19,15 @@ add_custom_command(
 
 add_library(plume_components STATIC
   inprocess_bus.cpp
+  sample_origin.cpp
+  sender_binding.cpp
   lockstep_master.cpp
   component.cpp
   message_types.cpp
   dds/dds_bus.cpp
   dds/participant_pool.cpp
   dds/security_properties.cpp
+  dds/pem_certificate.cpp
   dds/secure_peers.cpp
   cli/subcommand_registry.cpp
   ${profiles_header}

@@ -21,6 +21,7 @@
 
 #include "components/message_types.h"
 #include "components/qos.h"
+#include "components/sample_origin.h"
 #include "components/topic.h"
 
 namespace plume::components {
@@ -37,7 +38,7 @@ class ReaderImpl {
   virtual ~ReaderImpl() = default;
   virtual std::size_t matched_writers() const = 0;
 };
-using ErasedHandler = std::function<void(const void* sample)>;
+using ErasedHandler = std::function<void(const void* sample, const SampleOrigin& origin)>;
 }  // namespace detail
 
 template <class T>
@@ -84,17 +85,35 @@ class Bus {
     return Publisher<T>(make_writer(topic.name, type_ops<T>(), topic.qos));
   }
 
-  // `handler(const T&)` is called for every sample; the reference is valid
-  // only during the call. (A second form, with the sample's metadata, would
-  // be told apart here by what the handler accepts.)
+  // `handler(const T&)` or `handler(const T&, const SampleOrigin&)` is
+  // called for every sample; the references are valid only during the call.
+  // The second form is for handlers that bind what a sample speaks for to
+  // who sent it.
   template <class T, class Handler>
   Subscriber<T> subscribe(const Topic<T>& topic, Handler&& handler) {
-    static_assert(std::is_invocable_v<const std::decay_t<Handler>&, const T&>,
+    using H = std::decay_t<Handler>;
+    constexpr bool with_origin = std::is_invocable_v<const H&, const T&, const SampleOrigin&>;
+    static_assert(with_origin || std::is_invocable_v<const H&, const T&>,
                   "the handler must accept the topic's message type");
-    detail::ErasedHandler erased = [h = std::forward<Handler>(handler)](const void* sample) {
-      h(*static_cast<const T*>(sample));
+    detail::ErasedHandler erased = [h = std::forward<Handler>(handler)](const void* sample,
+                                                                         const SampleOrigin& origin) {
+      if constexpr (with_origin) {
+        h(*static_cast<const T*>(sample), origin);
+      } else {
+        (void)origin;
+        h(*static_cast<const T*>(sample));
+      }
     };
     return Subscriber<T>(make_reader(topic.name, type_ops<T>(), topic.qos, std::move(erased)));
+  }
+
+  // The bus a component named `name` should use. On the in-process bus: a
+  // view of the same topics whose writers carry an origin of their own, the
+  // same for the same name, so origin checks run in-process as over DDS. On
+  // Fast DDS the origin is the process's participant: the bus itself.
+  virtual Bus& participant(const std::string& name) {
+    (void)name;
+    return *this;
   }
 
   // Runs the handlers of samples that have arrived, on the calling thread.

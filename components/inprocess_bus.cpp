@@ -16,6 +16,7 @@ struct InProcessBus::Topic {
   std::size_t writers = 0;
   // The last sample of a transient-local writer, for late readers.
   std::unique_ptr<void, void (*)(void*)> latched{nullptr, [](void*) {}};
+  SampleOrigin latched_origin;
 
   void compact() {
     if (delivering > 0 || !has_holes) return;
@@ -31,8 +32,8 @@ namespace {
 
 class Writer final : public detail::WriterImpl {
  public:
-  Writer(std::shared_ptr<InProcessBus::Topic> topic, bool latched)
-      : topic_(std::move(topic)), latched_(latched) {
+  Writer(std::shared_ptr<InProcessBus::Topic> topic, bool latched, const SampleOrigin& origin)
+      : topic_(std::move(topic)), latched_(latched), origin_(origin) {
     ++topic_->writers;
   }
   ~Writer() override { --topic_->writers; }
@@ -42,11 +43,12 @@ class Writer final : public detail::WriterImpl {
     if (latched_) {
       if (!t.latched) t.latched = {t.ops->new_sample(), t.ops->delete_sample};
       t.ops->copy_sample(t.latched.get(), sample);
+      t.latched_origin = origin_;
     }
     ++t.delivering;
     // Index loop: a handler may subscribe (append) while we deliver.
     for (std::size_t i = 0; i < t.readers.size(); ++i) {
-      if (const auto* handler = t.readers[i]) (*handler)(sample);
+      if (const auto* handler = t.readers[i]) (*handler)(sample, origin_);
     }
     --t.delivering;
     t.compact();
@@ -61,6 +63,7 @@ class Writer final : public detail::WriterImpl {
  private:
   std::shared_ptr<InProcessBus::Topic> topic_;
   bool latched_;
+  SampleOrigin origin_;
 };
 
 class Reader final : public detail::ReaderImpl {
@@ -68,7 +71,7 @@ class Reader final : public detail::ReaderImpl {
   Reader(std::shared_ptr<InProcessBus::Topic> topic, detail::ErasedHandler handler)
       : topic_(std::move(topic)), handler_(std::move(handler)) {
     topic_->readers.push_back(&handler_);
-    if (topic_->latched) handler_(topic_->latched.get());
+    if (topic_->latched) handler_(topic_->latched.get(), topic_->latched_origin);
   }
   std::size_t matched_writers() const override { return topic_->writers; }
   ~Reader() override {
@@ -85,12 +88,29 @@ class Reader final : public detail::ReaderImpl {
 
 }  // namespace
 
-InProcessBus::InProcessBus() = default;
+struct InProcessBus::Shared {
+  std::map<std::string, std::shared_ptr<Topic>> topics;
+  std::map<std::string, std::unique_ptr<InProcessBus>> views;  // participant(name)
+};
+
+InProcessBus::InProcessBus() : owned_(std::make_unique<Shared>()), shared_(owned_.get()) {}
+InProcessBus::InProcessBus(Shared* shared, SampleOrigin origin) : shared_(shared), origin_(origin) {}
 InProcessBus::~InProcessBus() = default;
+
+Bus& InProcessBus::participant(const std::string& name) {
+  auto& view = shared_->views[name];
+  if (!view) {
+    SampleOrigin origin;
+    const std::size_t n = shared_->views.size();  // 1 for the first view: the bus itself is 0
+    for (std::size_t i = 0; i < sizeof n; ++i) origin.prefix[origin.prefix.size() - 1 - i] = static_cast<std::uint8_t>(n >> (8 * i));
+    view.reset(new InProcessBus(shared_, origin));
+  }
+  return *view;
+}
 
 std::shared_ptr<InProcessBus::Topic> InProcessBus::topic_for(const std::string& name,
                                                              const TypeOps& ops) {
-  auto& slot = topics_[name];
+  auto& slot = shared_->topics[name];
   if (!slot) {
     slot = std::make_shared<Topic>();
     slot->ops = &ops;
@@ -106,8 +126,7 @@ std::shared_ptr<InProcessBus::Topic> InProcessBus::topic_for(const std::string& 
 std::shared_ptr<detail::WriterImpl> InProcessBus::make_writer(const std::string& topic,
                                                               const TypeOps& ops,
                                                               const TopicQos& qos) {
-  return std::make_shared<Writer>(topic_for(topic, ops),
-                                  qos.durability == Durability::kTransientLocal);
+  return std::make_shared<Writer>(topic_for(topic, ops), qos.durability == Durability::kTransientLocal, origin_);
 }
 
 std::shared_ptr<detail::ReaderImpl> InProcessBus::make_reader(const std::string& topic,

@@ -3,10 +3,14 @@
 // matching handler before it returns, in subscription order, on the caller's
 // thread. One bus per run and no shared state between buses, so a batch runs
 // many buses on many threads. Not thread-safe by itself: one thread per bus.
+// participant(name) gives each component a view of the same topics whose
+// writers carry an origin of its own (SampleOrigin), numbered in the order
+// the views are first asked for; the bus itself has origin 0.
 
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "components/bus.h"
 
@@ -22,6 +26,8 @@ class InProcessBus final : public Bus {
   // Delivery is synchronous, so there is never anything pending.
   std::size_t spin_once(std::chrono::microseconds) override { return 0; }
   std::string_view kind() const override { return "inprocess"; }
+  Bus& participant(const std::string& name) override;
+  const SampleOrigin& origin() const { return origin_; }
 
   struct Topic;  // implementation detail, public for the port classes in the .cpp
 
@@ -33,8 +39,12 @@ class InProcessBus final : public Bus {
                                                   detail::ErasedHandler handler) override;
 
  private:
+  struct Shared;
+  InProcessBus(Shared* shared, SampleOrigin origin);
   std::shared_ptr<Topic> topic_for(const std::string& name, const TypeOps& ops);
-  std::map<std::string, std::shared_ptr<Topic>> topics_;
+  std::unique_ptr<Shared> owned_;  // the bus (not a view) owns the topics and its views
+  Shared* shared_;                 // ... which its views share
+  SampleOrigin origin_;
 };
 
 }  // namespace plume::components

@@ -199,9 +199,12 @@ std::size_t DdsBus::spin_once(std::chrono::microseconds max_wait) {
   for (std::size_t i = 0; i < impl.readers.size(); ++i) {
     auto* state = impl.readers[i];
     while (state && state->reader->take_next_sample(state->sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && (!impl.secure_peers || impl.secure_peers->may_speak(info.sample_identity.writer_guid(),
-                                                                                 *state->ops, state->sample))) {
-        state->handler(state->sample);
+      const auto& writer = info.sample_identity.writer_guid();
+      if (info.valid_data &&
+          (!impl.secure_peers || impl.secure_peers->may_speak(writer, *state->ops, state->sample))) {
+        SampleOrigin origin;
+        std::copy(std::begin(writer.guidPrefix.value), std::end(writer.guidPrefix.value), origin.prefix.begin());
+        state->handler(state->sample, origin);
         ++delivered;
       }
       state = impl.readers[i];  // a handler may have dropped this reader

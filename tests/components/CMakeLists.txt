@@ -10,6 +10,7 @@ add_executable(components_tests
   lockstep_master_test.cpp
   cross_process_lockstep_test.cpp
   bus_equivalence_test.cpp
+  sample_origin_test.cpp
 )
 target_link_libraries(components_tests PRIVATE plume_components_testing GTest::gtest_main plume_warnings)
 target_compile_definitions(components_tests PRIVATE PLUME_LOCKSTEP_PEER="$<TARGET_FILE:lockstep_peer>")
