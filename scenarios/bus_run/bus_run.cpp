@@ -31,7 +31,10 @@ world::WorldServiceConfig world_config(const Scenario& scenario, std::uint32_t r
   wc.t_max_s = scenario.mission.t_max_s;
   wc.steps_per_period = steps_per_period(scenario);
   wc.expected_vehicles = scenario.vehicles.size();
-  for (const auto& v : scenario.vehicles) wc.vehicle_depth_m[v.id] = v.depth_m;
+  for (const auto& v : scenario.vehicles) {
+    wc.vehicle_depth_m[v.id] = v.depth_m;
+    wc.vehicle_ids.push_back(v.id);
+  }
   wc.expected_observers = 1;  // the run recorder
   wc.snapshot_period_s = 1.0; // PlumeSnapshot at 1 Hz for viewers
   return wc;
@@ -63,17 +66,21 @@ RunResult run_on_bus(components::Bus& bus, const Scenario& scenario, std::uint32
                      std::uint64_t run_seed, const BusRunOptions& options) {
   world::WorldServiceConfig wc = world_config(scenario, run_index, run_seed);
   wc.lockstep.answer_timeout = options.answer_timeout;
-  world::WorldService world(bus, wc);
+  // Each component speaks through its own view of the bus (its own origin
+  // on the in-process bus), so the world's and scorer's sender checks run
+  // in every batch as they do across processes.
+  world::WorldService world(bus.participant("world"), wc);
 
   // The recorder subscribes before the vehicles, so on the synchronous
   // in-process bus it sees each reading before the answer it causes.
   RunRecorderConfig rc = recorder_config(scenario, run_index, run_seed);
   rc.record_trace = options.run.record_trace;
-  RunRecorder recorder(bus, rc);
+  RunRecorder recorder(bus.participant("scorer"), rc);
 
   std::vector<std::unique_ptr<vehicles::VehicleComponent>> fleet;
   for (const auto& v : scenario.vehicles) {
-    fleet.push_back(std::make_unique<vehicles::VehicleComponent>(bus, vehicle_config(scenario, run_index, v)));
+    fleet.push_back(
+        std::make_unique<vehicles::VehicleComponent>(bus.participant("vehicle/" + v.id), vehicle_config(scenario, run_index, v)));
   }
 
   std::vector<components::Component*> all{&world, &recorder};

@@ -1,5 +1,7 @@
 #include "scenarios/bus_run/run_recorder.h"
 
+#include <cstdio>
+
 #include "components/run_phase.h"
 #include "components/topics.h"
 #include "scenarios/single_run.h"
@@ -9,44 +11,111 @@ namespace plume::scenarios {
 namespace msg = plume_msgs::msg;
 namespace topics = components::topics;
 
+namespace {
+constexpr const char* kWorld = "world";
+using components::SampleOrigin;
+}  // namespace
+
 RunRecorder::RunRecorder(components::Bus& bus, RunRecorderConfig config)
     : config_(std::move(config)),
+      senders_("plume scorer (run " + config_.run_id + ")"),
       announce_out_(bus.advertise(topics::kVehicleAnnounce)),
-      state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s) { on_state(s); })),
-      reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
+      state_in_(bus.subscribe(topics::kVehicleState,
+                              [this](const msg::VehicleState& s, const SampleOrigin& o) { on_state(s, o); })),
+      reading_in_(bus.subscribe(topics::kSensorReading,
+                                [this](const msg::SensorReading& r, const SampleOrigin& o) { on_reading(r, o); })),
       lcdp_in_(bus.subscribe(topics::kLcdpEvent,
-                             [this](const msg::LcdpEvent& e) {
-                               if (Track* t = track(e.vehicle_id().to_string())) {
-                                 t->out.lcdps.push_back(
-                                     {mission_t(e.t_s()), Eigen::Vector2d(e.x_m(), e.y_m()), e.flow_direction_rad(),
-                                      e.contact_leaf()});
-                               }
-                             })),
-      declaration_in_(bus.subscribe(topics::kSourceDeclaration,
-                                    [this](const msg::SourceDeclaration& d) {
-                                      if (Track* t = track(d.vehicle_id().to_string())) {
-                                        t->out.declarations.push_back({d.declarator().to_string(), mission_t(d.t_s()),
-                                                                       Eigen::Vector2d(d.x_m(), d.y_m()),
-                                                                       d.lcdps_used()});
-                                      }
-                                    })),
-      status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s) {
-        if (s.run_id() != config_.run_id.c_str()) return;
-        for (const auto& id : s.lost_vehicle_ids())
-          if (Track* t = track(id.to_string())) t->out.lost = true;
-        if (components::run_ended(s.phase())) {
-          run_over_ = true;
-          final_period_ = s.period();
-          end_t_s_ = mission_t(s.t_s());
-          maybe_finish();
-        }
-      })) {
+                             [this](const msg::LcdpEvent& e, const SampleOrigin& o) { on_lcdp(e, o); })),
+      declaration_in_(bus.subscribe(topics::kSourceDeclaration, [this](const msg::SourceDeclaration& d,
+                                                                       const SampleOrigin& o) {
+        on_declaration(d, o);
+      })),
+      status_in_(bus.subscribe(topics::kRunStatus,
+                               [this](const msg::RunStatus& s, const SampleOrigin& o) { on_status(s, o); })),
+      info_in_(bus.subscribe(topics::kRunInfo, [this](const msg::RunInfo& i, const SampleOrigin& o) { on_info(i, o); })),
+      announce_in_(bus.subscribe(topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a,
+                                                                  const SampleOrigin& o) { on_announce(a, o); })) {
   for (const auto& [id, declarators] : config_.vehicles) {
     auto [it, inserted] = tracks_.try_emplace(id, Track{VehicleRunResult{}, ProximityTracker(config_.scoring.source_m,
                                                                                               config_.scoring.success_radius_m),
                                                         {}, {}, 0, false});
     it->second.out.id = id;
     it->second.out.declarators = declarators;
+  }
+}
+
+// The world is whoever first sends this run's RunInfo with the scenario's
+// times; a RunInfo that does not match them is no world of this run.
+void RunRecorder::on_info(const msg::RunInfo& info, const SampleOrigin& origin) {
+  if (info.run_id() != config_.run_id.c_str()) return;
+  world::Reason why = world::check_run_info(info, config_.run_id);
+  if (!why && (info.t_start_s() != config_.t_start_s || info.dt_s() != config_.dt_s)) {
+    why = "RunInfo t_start_s = " + std::to_string(info.t_start_s()) + ", dt_s = " + std::to_string(info.dt_s()) +
+          ": expected the scenario's " + std::to_string(config_.t_start_s) + ", " + std::to_string(config_.dt_s);
+  }
+  if (why) {
+    senders_.say_once(origin, "RunInfo", "ignoring a RunInfo from participant " + origin.text() + ": " + *why);
+    return;
+  }
+  if (!senders_.bind(kWorld, origin, "RunInfo") || !limits_.run_id.empty()) return;
+  std::vector<world::KnownVehicle> known;
+  for (const auto& [id, declarators] : config_.vehicles) known.push_back({id, declarators});
+  limits_ = world::sample_limits(info, std::move(known));
+}
+
+// A vehicle's participant is the one that announced its id, as the world binds it.
+void RunRecorder::on_announce(const msg::VehicleAnnounce& a, const SampleOrigin& origin) {
+  if (a.kind() == msg::VehicleAnnounce_Constants::KIND_OBSERVER) return;
+  if (a.run_id().size() > 0 && a.run_id() != config_.run_id.c_str()) return;
+  if (!track(a.vehicle_id().to_string())) return;  // the world refuses it too
+  senders_.bind(a.vehicle_id().to_string(), origin, "VehicleAnnounce");
+}
+
+RunRecorder::Track* RunRecorder::speaker(const std::string& id, const SampleOrigin& origin, const char* what) {
+  Track* t = track(id);
+  if (!t || !senders_.admits(id, origin, what) || t->out.rejected_reason) return nullptr;
+  return t;
+}
+
+void RunRecorder::reject(Track& t, const std::string& reason) {
+  t.out.rejected_reason = reason;
+  std::fprintf(stderr, "%s: vehicle %s rejected: %s\n", senders_.who().c_str(), t.out.id.c_str(), reason.c_str());
+  maybe_finish();
+}
+
+bool RunRecorder::from_world(const SampleOrigin& origin, const char* what, const world::Reason& why) {
+  if (!senders_.admits(kWorld, origin, what)) return false;
+  if (!why) return true;
+  senders_.say_once(origin, std::string("invalid ") + what, std::string("ignoring an invalid ") + what + ": " + *why);
+  return false;
+}
+
+void RunRecorder::on_lcdp(const msg::LcdpEvent& e, const SampleOrigin& origin) {
+  Track* t = speaker(e.vehicle_id().to_string(), origin, "LcdpEvent");
+  if (!t) return;
+  if (const world::Reason why = world::check_lcdp_event(e, limits_)) return reject(*t, *why);
+  t->out.lcdps.push_back({mission_t(e.t_s()), Eigen::Vector2d(e.x_m(), e.y_m()), e.flow_direction_rad(), e.contact_leaf()});
+}
+
+void RunRecorder::on_declaration(const msg::SourceDeclaration& d, const SampleOrigin& origin) {
+  Track* t = speaker(d.vehicle_id().to_string(), origin, "SourceDeclaration");
+  if (!t) return;
+  if (const world::Reason why = world::check_source_declaration(d, limits_)) return reject(*t, *why);
+  t->out.declarations.push_back(
+      {d.declarator().to_string(), mission_t(d.t_s()), Eigen::Vector2d(d.x_m(), d.y_m()), d.lcdps_used()});
+}
+
+void RunRecorder::on_status(const msg::RunStatus& s, const SampleOrigin& origin) {
+  if (s.run_id() != config_.run_id.c_str()) return;
+  // Before RunInfo binds the world, a status can only be its "waiting": nothing to record.
+  if (!senders_.bound(kWorld) || !from_world(origin, "RunStatus", world::check_run_status(s, limits_))) return;
+  for (const auto& id : s.lost_vehicle_ids())
+    if (Track* t = track(id.to_string())) t->out.lost = true;
+  if (components::run_ended(s.phase())) {
+    run_over_ = true;
+    final_period_ = s.period();
+    end_t_s_ = mission_t(s.t_s());
+    maybe_finish();
   }
 }
 
@@ -60,6 +129,10 @@ void RunRecorder::step(Clock::time_point) {
       state_in_.matched_writers() < vehicles) {
     return;
   }
+  // Everything the run sends comes after this announce: know who may send it first.
+  if (!senders_.bound(kWorld)) return;
+  for (const auto& [id, t] : tracks_)
+    if (!senders_.bound(id)) return;
   msg::VehicleAnnounce a;
   a.vehicle_id("scorer");
   a.run_id(config_.run_id);
@@ -75,7 +148,8 @@ void RunRecorder::step(Clock::time_point) {
 void RunRecorder::maybe_finish() {
   if (!run_over_ || finished_) return;
   for (const auto& [id, t] : tracks_) {
-    const bool accounted = t.out.lost || t.out.mission_complete || (t.has_state && t.last_period >= final_period_);
+    const bool accounted = t.out.lost || t.out.rejected_reason || t.out.mission_complete ||
+                           (t.has_state && t.last_period >= final_period_);
     if (!accounted) return;
   }
   finished_ = true;
@@ -86,9 +160,10 @@ RunRecorder::Track* RunRecorder::track(const std::string& id) {
   return it == tracks_.end() ? nullptr : &it->second;
 }
 
-void RunRecorder::on_state(const msg::VehicleState& s) {
-  Track* t = track(s.vehicle_id().to_string());
+void RunRecorder::on_state(const msg::VehicleState& s, const SampleOrigin& origin) {
+  Track* t = speaker(s.vehicle_id().to_string(), origin, "VehicleState");
   if (!t) return;
+  if (const world::Reason why = world::check_vehicle_state(s, limits_)) return reject(*t, *why);
   // A re-sent answer repeats a period already seen: keep the first copy.
   if (t->has_state && s.period() <= t->last_period) return;
   t->has_state = true;
@@ -104,7 +179,8 @@ void RunRecorder::on_state(const msg::VehicleState& s) {
 }
 
 // SensorReading k holds the samples taken at VehicleState (k-1)'s poses.
-void RunRecorder::on_reading(const msg::SensorReading& r) {
+void RunRecorder::on_reading(const msg::SensorReading& r, const SampleOrigin& origin) {
+  if (!from_world(origin, "SensorReading", world::check_sensor_reading(r, limits_))) return;
   if (!config_.record_trace || r.samples().empty() || r.period() == 0) return;
   Track* t = track(r.vehicle_id().to_string());
   if (!t) return;

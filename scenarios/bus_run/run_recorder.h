@@ -13,7 +13,9 @@
 
 #include "components/bus.h"
 #include "components/component.h"
+#include "components/sender_binding.h"
 #include "plume_msgs/msg/LcdpEvent.h"
+#include "plume_msgs/msg/RunInfo.h"
 #include "plume_msgs/msg/RunStatus.h"
 #include "plume_msgs/msg/SensorReading.h"
 #include "plume_msgs/msg/SourceDeclaration.h"
@@ -21,6 +23,7 @@
 #include "plume_msgs/msg/VehicleState.h"
 #include "scenarios/run_result.h"
 #include "scenarios/scoring.h"
+#include "world/service/sample_checks.h"
 
 namespace plume::scenarios {
 
@@ -44,19 +47,29 @@ struct RunRecorderConfig {
 //   in   plume/lcdp_event         LcdpEvent          reliable  each vehicle's LCDPs
 //   in   plume/source_declaration SourceDeclaration  reliable  each vehicle's declarations
 //   in   plume/run_status         RunStatus          latched   lost vehicles; the end of the run
+//   in   plume/run_info           RunInfo            latched   the world's participant and the run's limits
+//   in   plume/vehicle_announce   VehicleAnnounce    latched   each vehicle's participant
 //   out  plume/vehicle_announce   VehicleAnnounce    latched   once, as "scorer" of kind KIND_OBSERVER,
 //                                                               after matching the world and every vehicle
 //
-// Samples of vehicles it was not configured with, and RunStatus of other
-// runs, are ignored. Parameters: RunRecorderConfig above; `plume score` sets
+// Trust (README "Security"): the world is the participant whose RunInfo
+// for this run matches the scenario; a vehicle is the participant that
+// announced its id. VehicleState, LcdpEvent and SourceDeclaration count only
+// from the vehicle's participant, RunInfo, SensorReading and RunStatus only
+// from the world's; anything else is ignored (counted, said once per
+// sender). Every sample is checked (sample_checks.h); a vehicle whose own
+// sample is invalid is scored `rejected` with the reason, and nothing more
+// of it counts. Samples of vehicles it was not configured with, and RunStatus
+// of other runs, are ignored. Parameters: RunRecorderConfig above; `plume score` sets
 // them from the scenario and --trace.
 
 class RunRecorder final : public components::Component {
  public:
   RunRecorder(components::Bus& bus, RunRecorderConfig config);
 
-  // Announces itself as an observer once it has matched the world and every
-  // vehicle's VehicleState writer; the world starts the run only then.
+  // Announces itself as an observer once it knows the world's and every
+  // vehicle's participant and has matched the world and every vehicle's
+  // VehicleState writer; the world starts the run only then.
   void step(Clock::time_point now) override;
   bool finished() const override { return finished_; }
   // The run so far (complete once finished()).
@@ -74,9 +87,21 @@ class RunRecorder final : public components::Component {
     std::uint32_t last_period = 0;
     bool has_state = false;
   };
+  // The vehicle `id` of `origin` may speak; false (and the sample ignored)
+  // if it is not its participant or the vehicle has been rejected.
+  Track* speaker(const std::string& id, const components::SampleOrigin& origin, const char* what);
+  // The vehicle's own sample is invalid: scored `rejected` from here on.
+  void reject(Track& t, const std::string& reason);
+  // A sample of the world's that fails its check is ignored and said.
+  bool from_world(const components::SampleOrigin& origin, const char* what, const world::Reason& why);
+  void on_info(const plume_msgs::msg::RunInfo& info, const components::SampleOrigin& origin);
+  void on_announce(const plume_msgs::msg::VehicleAnnounce& a, const components::SampleOrigin& origin);
   Track* track(const std::string& id);
-  void on_state(const plume_msgs::msg::VehicleState& s);
-  void on_reading(const plume_msgs::msg::SensorReading& r);
+  void on_state(const plume_msgs::msg::VehicleState& s, const components::SampleOrigin& origin);
+  void on_reading(const plume_msgs::msg::SensorReading& r, const components::SampleOrigin& origin);
+  void on_lcdp(const plume_msgs::msg::LcdpEvent& e, const components::SampleOrigin& origin);
+  void on_declaration(const plume_msgs::msg::SourceDeclaration& d, const components::SampleOrigin& origin);
+  void on_status(const plume_msgs::msg::RunStatus& s, const components::SampleOrigin& origin);
   double mission_t(double world_t_s) const;
   void trace_period(Track& t, std::uint32_t period);
   void maybe_finish();
@@ -88,6 +113,8 @@ class RunRecorder final : public components::Component {
   std::uint32_t final_period_ = 0;
   bool finished_ = false;         // ... and every vehicle's last answer is in
   bool announced_ = false;
+  components::SenderBinding senders_;  // "world" and each vehicle id
+  world::SampleLimits limits_;         // from the world's RunInfo
 
   components::Publisher<plume_msgs::msg::VehicleAnnounce> announce_out_;
   components::Subscriber<plume_msgs::msg::VehicleState> state_in_;
@@ -95,6 +122,8 @@ class RunRecorder final : public components::Component {
   components::Subscriber<plume_msgs::msg::LcdpEvent> lcdp_in_;
   components::Subscriber<plume_msgs::msg::SourceDeclaration> declaration_in_;
   components::Subscriber<plume_msgs::msg::RunStatus> status_in_;
+  components::Subscriber<plume_msgs::msg::RunInfo> info_in_;
+  components::Subscriber<plume_msgs::msg::VehicleAnnounce> announce_in_;
 };
 
 }  // namespace plume::scenarios

@@ -34,6 +34,7 @@ TEST(ForeignVehicle, JoinsARunBesideANativeVehicleAndIsScored) {
 
   world::WorldServiceConfig wc = world_config(s, run, seed);
   wc.expected_vehicles = 2;  // auv1 (native, here) and fv1 (foreign, its own process)
+  wc.vehicle_ids.push_back("fv1");  // declared external: the world refuses ids it was not given
   world::WorldService world(bus, wc);
   RunRecorderConfig rc = recorder_config(s, run, seed);
   rc.vehicles.emplace_back("fv1", std::vector<std::string>{"upflow_hit"});

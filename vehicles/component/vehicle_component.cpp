@@ -1,5 +1,6 @@
 #include "vehicles/component/vehicle_component.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "components/run_phase.h"
@@ -11,6 +12,7 @@ namespace msg = plume_msgs::msg;
 namespace topics = components::topics;
 
 namespace {
+constexpr const char* kWorld = "world";  // the one sender a vehicle binds
 // The agent's Mode values are the wire's VehicleState.mode codes (mode.h).
 namespace modes = msg::VehicleState_Constants;
 static_assert(static_cast<std::uint8_t>(Mode::kFindPlume) == modes::MODE_FIND_PLUME);
@@ -22,14 +24,21 @@ static_assert(static_cast<std::uint8_t>(Mode::kDone) == modes::MODE_DONE);
 
 VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig config)
     : config_(std::move(config)),
+      world_("plume vehicle " + config_.id + " (run " + config_.run_id + ")"),
       announce_out_(bus.advertise(topics::kVehicleAnnounce)),
       state_out_(bus.advertise(topics::kVehicleState)),
       lcdp_out_(bus.advertise(topics::kLcdpEvent)),
       declaration_out_(bus.advertise(topics::kSourceDeclaration)),
-      info_in_(bus.subscribe(topics::kRunInfo, [this](const msg::RunInfo& i) { on_info(i); })),
-      reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })),
-      status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s) {
+      info_in_(bus.subscribe(topics::kRunInfo,
+                             [this](const msg::RunInfo& i, const components::SampleOrigin& o) { on_info(i, o); })),
+      reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r,
+                                                               const components::SampleOrigin& o) {
+        on_reading(r, o);
+      })),
+      status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s, const components::SampleOrigin& o) {
         if (!config_.run_id.empty() && s.run_id() != config_.run_id.c_str()) return;
+        // Before its RunInfo a status can only be the world's "waiting": nothing to act on.
+        if (!world_.bound(kWorld) || !world_.admits(kWorld, o, "RunStatus")) return;
         if (components::run_ended(s.phase())) {
           run_over_ = true;
           end_reason_ = s.reason().to_string();
@@ -48,9 +57,23 @@ VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig 
   announce_out_.publish(a);
 }
 
-void VehicleComponent::on_info(const msg::RunInfo& info) {
+void VehicleComponent::on_info(const msg::RunInfo& info, const components::SampleOrigin& origin) {
   if (agent_) return;
   if (!config_.run_id.empty() && info.run_id() != config_.run_id.c_str()) return;
+  // A RunInfo no world would send is refused, not obeyed (its sender stays unbound).
+  const bool usable = info.steps_per_period() >= 1 &&
+                      info.steps_per_period() <= static_cast<std::uint32_t>(VehicleAgent::kMaxStepsPerPeriod) &&
+                      std::isfinite(info.dt_s()) && info.dt_s() > 0.0 && std::isfinite(info.t_start_s()) &&
+                      std::isfinite(info.t_max_s()) && info.t_max_s() > 0.0 &&
+                      std::isfinite(info.area_x_min_m()) && std::isfinite(info.area_x_max_m()) &&
+                      std::isfinite(info.area_y_min_m()) && std::isfinite(info.area_y_max_m()) &&
+                      info.area_x_min_m() < info.area_x_max_m() && info.area_y_min_m() < info.area_y_max_m();
+  if (!usable) {
+    world_.say_once(origin, "RunInfo", "ignoring a RunInfo from participant " + origin.text() +
+                                           ": its steps per period, times or area are not a run's");
+    return;
+  }
+  if (!world_.bind(kWorld, origin, "RunInfo")) return;
   MissionContext mission;
   mission.home_m = config_.home_m;
   mission.t_start_s = info.t_start_s();
@@ -60,9 +83,6 @@ void VehicleComponent::on_info(const msg::RunInfo& info) {
   steps_per_period_ = static_cast<int>(info.steps_per_period());
   expected_observers_ = info.expected_observers();
   dt_s_ = info.dt_s();
-  if (steps_per_period_ < 1 || steps_per_period_ > VehicleAgent::kMaxStepsPerPeriod) {
-    throw std::invalid_argument("RunInfo.steps_per_period out of range");
-  }
   agent_ = std::make_unique<VehicleAgent>(config_.agent, mission);
   poses_.resize(static_cast<std::size_t>(steps_per_period_));
   samples_.resize(static_cast<std::size_t>(steps_per_period_));
@@ -70,8 +90,9 @@ void VehicleComponent::on_info(const msg::RunInfo& info) {
   neighbours_.reserve(VehicleAgent::kMaxNeighbours);
 }
 
-void VehicleComponent::on_reading(const msg::SensorReading& reading) {
+void VehicleComponent::on_reading(const msg::SensorReading& reading, const components::SampleOrigin& origin) {
   if (!agent_ || reading.vehicle_id() != config_.id.c_str()) return;
+  if (!world_.admits(kWorld, origin, "SensorReading")) return;
   // Answer only once the world and every observer can hear us; until then
   // the world re-sends the round.
   if (!outputs_matched()) return;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "components/bus.h"
+#include "components/sender_binding.h"
 #include "components/component.h"
 #include "components/lockstep_follower.h"
 #include "plume_msgs/msg/LcdpEvent.h"
@@ -61,12 +62,15 @@ class VehicleComponent final : public components::Component {
   const std::string& end_reason() const { return end_reason_; }
 
  private:
-  void on_info(const plume_msgs::msg::RunInfo& info);
-  void on_reading(const plume_msgs::msg::SensorReading& reading);
+  void on_info(const plume_msgs::msg::RunInfo& info, const components::SampleOrigin& origin);
+  void on_reading(const plume_msgs::msg::SensorReading& reading, const components::SampleOrigin& origin);
   void publish_events();
   bool outputs_matched();
 
   VehicleComponentConfig config_;
+  // The world is the sender of the RunInfo this vehicle took; readings and
+  // run status count only from it (README "Security").
+  components::SenderBinding world_;
   std::unique_ptr<VehicleAgent> agent_;
   int steps_per_period_ = 0;
   std::size_t expected_observers_ = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "components/topics.h"
 #include "world/run_seeds.h"
@@ -25,14 +26,19 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
       model_(config_.plume, plume_seed_for(config_.run_seed)),
       master_(config_.lockstep),
       window_{config_.spin_up_s, config_.t_max_s, config_.steps_per_period * config_.plume.dt_s},
+      senders_("plume world (run " + config_.run_id + ")"),
       info_out_(bus.advertise(topics::kRunInfo)),
       reading_out_(bus.advertise(topics::kSensorReading)),
       status_out_(bus.advertise(topics::kRunStatus)),
       snapshot_out_(bus.advertise(topics::kPlumeSnapshot)),
       clock_out_(config_.publish_clock ? bus.advertise(topics::kClock)
                                        : components::Publisher<rosgraph_msgs::msg::Clock>{}),
-      announce_in_(bus.subscribe(topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a) { on_announce(a); })),
-      state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s) { on_state(s); })) {
+      announce_in_(bus.subscribe(topics::kVehicleAnnounce, [this](const msg::VehicleAnnounce& a,
+                                                                   const components::SampleOrigin& o) {
+        on_announce(a, o);
+      })),
+      state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s,
+                                                             const components::SampleOrigin& o) { on_state(s, o); })) {
   msg::RunInfo info;
   info.run_id(config_.run_id);
   info.scenario_name(config_.scenario_name);
@@ -48,11 +54,14 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
   info.area_y_max_m(config_.plume.area.y_max_m);
   info.expected_vehicles(static_cast<std::uint32_t>(config_.expected_vehicles));
   info.expected_observers(static_cast<std::uint32_t>(config_.expected_observers));
+  std::vector<KnownVehicle> known;
+  for (const auto& id : config_.vehicle_ids) known.push_back({id, {}});
+  limits_ = sample_limits(info, std::move(known));
   info_out_.publish(info);
   publish_status("waiting for vehicles");
 }
 
-void WorldService::on_announce(const msg::VehicleAnnounce& a) {
+void WorldService::on_announce(const msg::VehicleAnnounce& a, const components::SampleOrigin& origin) {
   if (phase_ != phases::PHASE_WAITING) return;  // the run's vehicles are fixed once it starts
   if (a.run_id().size() > 0 && a.run_id() != config_.run_id.c_str()) return;
   const std::string id = a.vehicle_id().to_string();
@@ -60,6 +69,19 @@ void WorldService::on_announce(const msg::VehicleAnnounce& a) {
     if (std::find(observers_.begin(), observers_.end(), id) == observers_.end()) observers_.push_back(id);
     return;
   }
+  // Only the scenario's ids take a seat: any other never counts toward the
+  // expected vehicles nor gets an instrument (and so no seed: "world/plume"
+  // cannot reach the plume's own noise stream).
+  const auto& ids = config_.vehicle_ids;
+  if (!ids.empty() && std::find(ids.begin(), ids.end(), id) == ids.end()) {
+    std::string known;
+    for (const auto& k : ids) known += (known.empty() ? "" : ", ") + k;
+    senders_.say_once(origin, "announce " + id,
+                      "refusing the announce of '" + id + "' from participant " + origin.text() +
+                          ": not a vehicle of this scenario (its vehicles: " + known + ")");
+    return;
+  }
+  if (!senders_.bind(id, origin, "VehicleAnnounce")) return;
   if (!master_.add_participant(id)) return;
   auto& slot = vehicles_[id];
   const auto depth = config_.vehicle_depth_m.find(id);
@@ -74,12 +96,22 @@ void WorldService::on_announce(const msg::VehicleAnnounce& a) {
   period_vehicles_.reserve(vehicles_.size());
 }
 
-void WorldService::on_state(const msg::VehicleState& s) {
+void WorldService::on_state(const msg::VehicleState& s, const components::SampleOrigin& origin) {
   if (phase_ != phases::PHASE_RUNNING) return;
   const std::string id = s.vehicle_id().to_string();
-  const bool current = master_.on_answer(id, s.period());
+  if (!senders_.admits(id, origin, "VehicleState")) return;
   auto it = vehicles_.find(id);
   if (it == vehicles_.end() || !master_.has_participant(id)) return;
+  if (Reason why = config_.vehicle_ids.empty() ? std::nullopt : check_vehicle_state(s, limits_)) {
+    reject(id, *why);
+    return;
+  }
+  // A repeat of an earlier period is a re-sent answer; a later one was never asked.
+  if (config_.realtime_speed <= 0.0 && s.period() > period_) {
+    reject(id, *check_answer_period(s, period_));
+    return;
+  }
+  const bool current = master_.on_answer(id, s.period());
   auto& slot = it->second;
   if (config_.realtime_speed > 0.0) {
     // Paced: take the newest answer whatever its period.
@@ -91,6 +123,15 @@ void WorldService::on_state(const msg::VehicleState& s) {
   slot.answered = true;
   slot.state = s;
   if (s.mission_complete() || s.poses().empty()) slot.complete = true;
+}
+
+// The vehicle's own sample is invalid: it leaves the run, as a lost one does,
+// with the reason said and kept.
+void WorldService::reject(const std::string& id, const std::string& reason) {
+  rejected_.emplace(id, reason);
+  master_.drop(id);
+  std::fprintf(stderr, "%s: vehicle %s rejected: %s\n", senders_.who().c_str(), id.c_str(), reason.c_str());
+  publish_status(("vehicle " + id + " rejected: " + reason).substr(0, 255));
 }
 
 void WorldService::spin_up() {

@@ -20,6 +20,7 @@
 #include "components/component.h"
 #include "components/lockstep_master.h"
 #include "components/run_phase.h"
+#include "components/sender_binding.h"
 #include "plume_msgs/msg/PlumeSnapshot.h"
 #include "plume_msgs/msg/RunInfo.h"
 #include "plume_msgs/msg/RunStatus.h"
@@ -30,6 +31,7 @@
 #include "world/instrument.h"
 #include "world/period.h"
 #include "world/plume_model.h"
+#include "world/service/sample_checks.h"
 
 namespace plume::world {
 
@@ -44,6 +46,9 @@ struct WorldServiceConfig {
   double t_max_s = 1000.0;     // mission time limit after the spin-up
   int steps_per_period = 10;   // world steps per control period
   std::size_t expected_vehicles = 1;
+  // The scenario's vehicle ids: only these take a seat (an announce of any
+  // other id is refused and said). Empty: any id (tests that build a config by hand).
+  std::vector<std::string> vehicle_ids;
   std::map<std::string, std::optional<double>> vehicle_depth_m;  // instrument depth by id; absent or none: the source depth
   // Listeners that must see every reading from the start (the scorer). They
   // announce themselves with VehicleAnnounce.kind KIND_OBSERVER once they have
@@ -73,6 +78,13 @@ struct WorldServiceConfig {
 //   out  clock                   Clock            reliable  simulated time every period, if publish_clock
 //                                                            (rosgraph_msgs; rt/clock with ROS 2 naming)
 //
+// Trust (README "Security"): each vehicle id is bound to the participant
+// that announced it; that id's states from anyone else are ignored (counted,
+// said once per sender). Every state is checked (sample_checks.h) before
+// use; a vehicle whose own state is invalid, or answers a period not yet
+// asked, is dropped, named in RunStatus.lost_vehicle_ids, and said with the
+// reason.
+//
 // Parameters: WorldServiceConfig above; `plume world` sets them from the
 // scenario and --observers, --answer-timeout, --realtime, --speed, --ros2.
 
@@ -87,6 +99,10 @@ class WorldService final : public components::Component {
   std::uint8_t phase() const { return phase_; }
   double mission_time_s() const { return model_.time_s() - config_.spin_up_s; }
   const std::vector<std::string>& lost_vehicles() const { return master_.dropped(); }
+  // Vehicles dropped for an invalid sample, with the reason (also in lost_vehicles()).
+  const std::map<std::string, std::string>& rejected_vehicles() const { return rejected_; }
+  // Samples ignored because their sender is not the id's participant.
+  std::uint64_t refused_samples() const { return senders_.refused(); }
   const PlumeModel& model() const { return model_; }
   // Wall time from the end of the spin-up to the end of the run, seconds
   // (0 until finished): with mission_time_s(), how much faster than real time.
@@ -105,8 +121,9 @@ class WorldService final : public components::Component {
     plume_msgs::msg::SensorReading reading;  // reused every period
   };
 
-  void on_announce(const plume_msgs::msg::VehicleAnnounce& a);
-  void on_state(const plume_msgs::msg::VehicleState& s);
+  void on_announce(const plume_msgs::msg::VehicleAnnounce& a, const components::SampleOrigin& origin);
+  void on_state(const plume_msgs::msg::VehicleState& s, const components::SampleOrigin& origin);
+  void reject(const std::string& id, const std::string& reason);
   void spin_up();
   void start_mission(Clock::time_point now);
   void advance_period();
@@ -130,6 +147,9 @@ class WorldService final : public components::Component {
   std::vector<VehicleSlot*> sampled_;
   std::vector<PeriodVehicle> period_vehicles_;
   MissionWindow window_;
+  components::SenderBinding senders_;
+  SampleLimits limits_;
+  std::map<std::string, std::string> rejected_;
   Clock::time_point now_{};  // the latest step()'s time, for handlers
   std::uint8_t phase_ = plume_msgs::msg::RunStatus_Constants::PHASE_WAITING;
   std::uint32_t period_ = 0;
