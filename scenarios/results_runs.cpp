@@ -45,6 +45,7 @@ std::string score_to_json_line(const Score& s, const LineIdentity& identity) {
   j["contact_leaf"] = s.lcdp_stats.contact_origin;
   j["lcdp_interval_bins"] = s.lcdp_stats.interval_bins;
   j["lcdp_interval_sum_s"] = s.lcdp_stats.interval_sum_s;
+  if (s.reason) j["reason"] = *s.reason;  // only on rejected lines
   return j.dump();
 }
 
@@ -73,6 +74,7 @@ Score score_from_json(const json& j) {
     s.lcdp_stats.contact_origin = j.at("contact_leaf").get<decltype(s.lcdp_stats.contact_origin)>();
     s.lcdp_stats.interval_bins = j.at("lcdp_interval_bins").get<decltype(s.lcdp_stats.interval_bins)>();
     s.lcdp_stats.interval_sum_s = j.at("lcdp_interval_sum_s").get<double>();
+    if (j.contains("reason")) s.reason = j.at("reason").get<std::string>();
   } catch (const json::exception& e) {
     throw std::runtime_error(e.what());
   }

@@ -63,6 +63,7 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
   j["spurious"] = m.spurious;
   j["over_time"] = m.over_time;
   j["lost"] = m.lost;
+  j["rejected"] = m.rejected;
   j["mean_dx_m"] = opt(m.mean_dx_m);
   j["mean_dy_m"] = opt(m.mean_dy_m);
   j["mean_error_m"] = opt(m.mean_error_m);
@@ -83,6 +84,7 @@ Summary summary_from_json(const nlohmann::json& j) {
   m.spurious = j.at("spurious").get<std::uint32_t>();
   m.over_time = j.at("over_time").get<std::uint32_t>();
   m.lost = j.at("lost").get<std::uint32_t>();
+  m.rejected = j.value("rejected", 0U);  // absent in summaries written before the outcome existed
   m.mean_dx_m = get_opt(j, "mean_dx_m");
   m.mean_dy_m = get_opt(j, "mean_dy_m");
   m.mean_error_m = get_opt(j, "mean_error_m");

@@ -61,6 +61,7 @@ std::string our_line(const std::string& label, const Summary& m) {
   std::string spurious = std::to_string(m.spurious) + " of " + std::to_string(m.runs) + " / " +
                          std::to_string(m.over_time) + " of " + std::to_string(m.runs);
   if (m.lost) spurious += " (lost: " + std::to_string(m.lost) + ")";
+  if (m.rejected) spurious += " (rejected: " + std::to_string(m.rejected) + ")";
   return "| " + label + " | " + count_of(m.success, m.runs) + " | " + spurious + " | Δx̄ = " +
          opt_m(m.mean_dx_m) + ", Δȳ = " + opt_m(m.mean_dy_m) + "; mean \\|e\\| = " +
          opt_m(m.mean_error_m) + " | " + count_of(m.within_2m, m.success) + " | " +

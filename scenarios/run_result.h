@@ -61,13 +61,17 @@ struct VehicleRunResult {
   std::optional<double> first_near_source_t_s;  // first time within 10 m of the source
   bool mission_complete = false;                // returned home (or done) before the end
   bool lost = false;                            // dropped by the world (bus runs only)
+  // Set if the scorer refused one of the vehicle's own samples (bus runs
+  // only): the first reason, naming the field and value. Scored `rejected`.
+  std::optional<std::string> rejected_reason;
   double end_t_s = 0.0;                         // mission time when the vehicle stopped
   std::vector<TracePoint> trace;                // only when RunOptions::record_trace
 
   bool operator==(const VehicleRunResult& o) const {
     return id == o.id && declarators == o.declarators && declarations == o.declarations &&
            lcdps == o.lcdps && first_near_source_t_s == o.first_near_source_t_s &&
-           mission_complete == o.mission_complete && lost == o.lost && end_t_s == o.end_t_s &&
+           mission_complete == o.mission_complete && lost == o.lost && rejected_reason == o.rejected_reason &&
+           end_t_s == o.end_t_s &&
            trace == o.trace;
   }
 };

@@ -13,7 +13,9 @@
 
 namespace plume::scenarios {
 
-enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost };
+// kRejected: the scorer refused one of the vehicle's own samples (an
+// impossible value: README "Security"); nothing of that vehicle counts.
+enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost, kRejected };
 
 std::string_view to_string(Outcome outcome);
 std::optional<Outcome> outcome_from_string(std::string_view text);
@@ -34,6 +36,7 @@ struct Score {
   std::optional<double> t_from_home_s;  // t_s − the time the vehicle left home (mission time 0)
   std::uint32_t lcdps = 0;              // LCDPs recorded by the declaration (or the end)
   LcdpStatistics lcdp_stats;            // of those LCDPs
+  std::optional<std::string> reason;    // kRejected: which sample, field and value
 
   bool operator==(const Score& other) const;
 };

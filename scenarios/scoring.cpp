@@ -25,6 +25,11 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
   s.lcdps = input.lcdps_at_end;
   s.lcdp_stats = input.lcdp_stats;
 
+  if (input.rejected_reason) {
+    s.outcome = Outcome::kRejected;
+    s.reason = input.rejected_reason;
+    return s;
+  }
   const auto& d = input.first_declaration;
   // A declaration after T_max does not count: the mission has failed by then.
   if (!d || d->t_s > params.t_max_s) {
@@ -89,6 +94,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
       case Outcome::kSpurious: ++m.spurious; break;
       case Outcome::kOverTime: ++m.over_time; break;
       case Outcome::kLost: ++m.lost; break;
+      case Outcome::kRejected: ++m.rejected; break;
     }
   }
   m.success_rate = m.runs ? static_cast<double>(m.success) / m.runs : 0.0;
@@ -134,6 +140,7 @@ std::vector<Score> score_run(const ScoringParams& params, const RunResult& run) 
       in.first_near_source_t_s = v.first_near_source_t_s;
       in.lcdps_at_end = static_cast<std::uint32_t>(v.lcdps.size());
       in.lost = v.lost;
+      in.rejected_reason = v.rejected_reason;
       for (const DeclarationRecord& d : v.declarations) {
         if (d.declarator != name) continue;
         std::uint32_t recorded = 0;

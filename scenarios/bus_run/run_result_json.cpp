@@ -40,6 +40,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
         v.first_near_source_t_s ? nlohmann::json(*v.first_near_source_t_s) : nlohmann::json(nullptr);
     jv["mission_complete"] = v.mission_complete;
     jv["lost"] = v.lost;
+    if (v.rejected_reason) jv["rejected_reason"] = *v.rejected_reason;
     jv["end_t_s"] = v.end_t_s;
     jv["trace"] = trace_rows(v.trace);
     vehicles.push_back(std::move(jv));
@@ -61,6 +62,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     if (!near.is_null()) v.first_near_source_t_s = near.get<double>();
     v.mission_complete = jv.at("mission_complete").get<bool>();
     v.lost = jv.at("lost").get<bool>();
+    if (jv.contains("rejected_reason")) v.rejected_reason = jv.at("rejected_reason").get<std::string>();
     v.end_t_s = jv.at("end_t_s").get<double>();
     v.trace = trace_points(jv.at("trace"));
     r.vehicles.push_back(std::move(v));

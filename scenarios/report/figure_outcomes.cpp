@@ -16,12 +16,16 @@ std::string pct_label(double n, double of) { return fixed(pct(n, of), 1); }
 }  // namespace
 
 BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& by_declarator) {
-  bool any_lost = false;
-  for (const auto& [name, m] : by_declarator) any_lost = any_lost || m.lost > 0;
+  bool any_lost = false, any_rejected = false;
+  for (const auto& [name, m] : by_declarator) {
+    any_lost = any_lost || m.lost > 0;
+    any_rejected = any_rejected || m.rejected > 0;
+  }
   BarChartSpec spec;
   spec.title = "Outcomes per declarator";
   spec.categories = {"success", "spurious declaration", "over time"};
-  if (any_lost) spec.categories.push_back("lost");
+  if (any_lost || any_rejected) spec.categories.push_back("lost");
+  if (any_rejected) spec.categories.push_back("rejected");
   spec.x_label = "outcome";
   spec.y_label = "share of runs (%)";
   spec.y_max = 110.0;
@@ -30,7 +34,8 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
     const double runs = m.runs;
     BarSeries ours{declarator_display_name(name) + " (ours, " + std::to_string(m.runs) + " runs)",
                    declarator_colour(name), {}, false, {}};
-    for (const double n : {double(m.success), double(m.spurious), double(m.over_time), double(m.lost)}) {
+    for (const double n :
+         {double(m.success), double(m.spurious), double(m.over_time), double(m.lost), double(m.rejected)}) {
       if (ours.values.size() == spec.categories.size()) break;
       ours.values.push_back(pct(n, runs));
       ours.value_labels.push_back(pct_label(n, runs));
@@ -40,7 +45,7 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
       if (p.declarator != name) continue;
       BarSeries paper{declarator_display_name(name) + " (paper, " + std::to_string(p.runs) + " runs)",
                       declarator_colour(name), {}, true, {}};
-      for (const double n : {double(p.success), double(p.spurious), double(p.over_time), 0.0}) {
+      for (const double n : {double(p.success), double(p.spurious), double(p.over_time), 0.0, 0.0}) {
         if (paper.values.size() == spec.categories.size()) break;
         paper.values.push_back(pct(n, p.runs));
         paper.value_labels.push_back(pct_label(n, p.runs));

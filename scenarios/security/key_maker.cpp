@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include "components/dds/openssl_owned.h"
+#include "components/dds/pem_certificate.h"
 #include <openssl/bio.h>
 #include <openssl/bn.h>
 #include <openssl/err.h>
@@ -28,13 +29,7 @@ template <class T>
 using Owned = components::dds::OpenSslOwned<T>;
 
 [[noreturn]] void fail(const std::string& what) {
-  std::string reason;
-  while (const unsigned long e = ERR_get_error()) {
-    char buf[256];
-    ERR_error_string_n(e, buf, sizeof buf);
-    reason += std::string(reason.empty() ? "" : "; ") + buf;
-  }
-  throw std::runtime_error(what + (reason.empty() ? "" : ": " + reason));
+  throw std::runtime_error(what + ": " + components::dds::openssl_reason());
 }
 
 // Private keys are created 0600, before a byte is written.
@@ -73,13 +68,7 @@ Owned<EVP_PKEY> read_key(const fs::path& path) {
   return key;
 }
 
-Owned<X509> read_cert(const fs::path& path) {
-  Owned<BIO> in(BIO_new_file(path.c_str(), "r"));
-  if (!in) fail("cannot open " + path.string());
-  Owned<X509> cert(PEM_read_bio_X509(in.get(), nullptr, nullptr, nullptr));
-  if (!cert) fail("cannot read the certificate " + path.string());
-  return cert;
-}
+Owned<X509> read_cert(const fs::path& path) { return components::dds::read_pem_certificate(path); }
 
 // RFC 5280 v3 certificate for `cn`, signed by (issuer, issuer_key), or self-signed when issuer is null.
 Owned<X509> new_cert(const std::string& cn, EVP_PKEY* key, X509* issuer, EVP_PKEY* issuer_key, const Validity& v,
