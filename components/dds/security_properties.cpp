@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include "components/dds/openssl_owned.h"
+#include "components/dds/pem_certificate.h"
 #include <openssl/bio.h>
 #include <openssl/crypto.h>
 #include <openssl/err.h>
@@ -23,16 +24,6 @@ namespace {
 template <class T>
 using Owned = OpenSslOwned<T>;
 
-std::string openssl_reason() {
-  std::string reason;
-  while (const unsigned long e = ERR_get_error()) {
-    char buf[256];
-    ERR_error_string_n(e, buf, sizeof buf);
-    reason += std::string(reason.empty() ? "" : "; ") + buf;
-  }
-  return reason.empty() ? "unknown OpenSSL error" : reason;
-}
-
 fs::path existing(const fs::path& p) {
   if (!fs::is_regular_file(p)) {
     throw std::runtime_error("security: " + p.string() + " is missing (make the folder with `plume keys`)");
@@ -40,12 +31,7 @@ fs::path existing(const fs::path& p) {
   return p;
 }
 
-Owned<X509> read_cert(const fs::path& path) {
-  Owned<BIO> in(BIO_new_file(existing(path).c_str(), "r"));
-  Owned<X509> cert(in ? PEM_read_bio_X509(in.get(), nullptr, nullptr, nullptr) : nullptr);
-  if (!cert) throw std::runtime_error("security: " + path.string() + " is not a PEM certificate: " + openssl_reason());
-  return cert;
-}
+Owned<X509> read_cert(const fs::path& path) { return read_pem_certificate(path); }
 
 std::string asn1_time(const ASN1_TIME* t) {
   Owned<BIO> mem(BIO_new(BIO_s_mem()));
