@@ -46,7 +46,9 @@ set_source_files_properties(${gen_root}/rosgraph_msgs/msg/Clock.cxx ${gen_root}/
   PROPERTIES OBJECT_DEPENDS ${gen_root}/builtin_interfaces/msg/Time.h)
 
 add_library(plume_msgs STATIC ${gen_sources})
-target_include_directories(plume_msgs SYSTEM PUBLIC ${gen_root} ${gen_root}/plume_msgs/msg)
+target_include_directories(plume_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_root}> $<BUILD_INTERFACE:${gen_root}/plume_msgs/msg>
+                                                  $<INSTALL_INTERFACE:include/plume_swarm/idl_gen>
+                                                  $<INSTALL_INTERFACE:include/plume_swarm/idl_gen/plume_msgs/msg>)
 target_link_libraries(plume_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(plume_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
