@@ -3,7 +3,7 @@
 # (Release) into build/, and runs the whole test suite with CTest.
 #   scripts/test.sh              the suite as CI runs it
 #   scripts/test.sh --sanitize   the same under AddressSanitizer + UBSan, in build-asan/
-# With PLUME_FUZZ_SECONDS=N in the environment (CI sets 20: .ci/run) it then
+# With PLUME_FUZZ_SECONDS=N in the environment it then
 # runs every libFuzzer harness for N s from its seed corpus (scripts/fuzz.sh,
 # a separate clang build in build-fuzz/); a crash fails the run.
 set -euo pipefail
