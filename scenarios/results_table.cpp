@@ -78,6 +78,7 @@ std::string our_line(const std::string& label, const Summary& m) {
   std::string spurious = std::to_string(m.spurious) + " of " + std::to_string(m.runs) + " / " +
                          std::to_string(m.over_time) + " of " + std::to_string(m.runs);
   if (m.lost) spurious += " (lost: " + std::to_string(m.lost) + ")";
+  if (m.rejected) spurious += " (rejected: " + std::to_string(m.rejected) + ")";
   return "| " + label + " | " + count_of(m.success, m.runs, m.success_rate_ci95) + " | " + spurious +
          " | Δx̄ = " + mean_with_ci("%.2f m", m.mean_dx_m, m.mean_dx_m_ci95) +
          ", Δȳ = " + mean_with_ci("%.2f m", m.mean_dy_m, m.mean_dy_m_ci95) +

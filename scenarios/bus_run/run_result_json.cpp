@@ -40,6 +40,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
         v.first_near_source_t_s ? nlohmann::json(*v.first_near_source_t_s) : nlohmann::json(nullptr);
     jv["mission_complete"] = v.mission_complete;
     jv["lost"] = v.lost;
+    if (v.rejected_reason) jv["rejected_reason"] = *v.rejected_reason;
     jv["end_t_s"] = v.end_t_s;
     jv["closest_neighbour_m"] =
         v.closest_neighbour_m ? nlohmann::json(*v.closest_neighbour_m) : nlohmann::json(nullptr);
@@ -63,6 +64,7 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     if (!near.is_null()) v.first_near_source_t_s = near.get<double>();
     v.mission_complete = jv.at("mission_complete").get<bool>();
     v.lost = jv.at("lost").get<bool>();
+    if (jv.contains("rejected_reason")) v.rejected_reason = jv.at("rejected_reason").get<std::string>();
     v.end_t_s = jv.at("end_t_s").get<double>();
     const auto& closest = jv.at("closest_neighbour_m");
     if (!closest.is_null()) v.closest_neighbour_m = closest.get<double>();

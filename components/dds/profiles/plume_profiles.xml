@@ -14,7 +14,12 @@
                     reader keeps all until taken; the writer keeps the last 32
                     per instance (lock-step has one in flight per vehicle) so
                     unacknowledged samples cannot fill the shared-memory segment.
-    plume_latched   reliable, transient-local: RunInfo, for late joiners.
+    plume_latched   reliable, transient-local: RunInfo, RunStatus, VehicleAnnounce,
+                    for late joiners. The writer keeps its last sample; the
+                    reader keeps all until taken: of several announces matched
+                    at once (vehicles, a scorer, any other peer) a reader's
+                    KEEP_LAST 1 would lose all but the last of an instance
+                    and the run would never start.
   Every profile raises the instance limit from Fast DDS's default of 10:
   every topic is keyed by vehicle (or run), so with the default an eleventh
   announcing vehicle (10 vehicles and the scorer) was silently refused by
@@ -133,12 +138,12 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>102400</max_samples>
           <max_instances>256</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>1</allocated_samples>
+          <max_samples_per_instance>400</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
     </data_reader>
