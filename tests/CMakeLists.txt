@@ -1,7 +1,7 @@
 # One test folder per source folder; each registers its GoogleTest programs
 # with CTest (gtest_discover_tests).
 # A missing folder is a configure error.
-foreach(area components world vehicles scenarios bus_run report)
+foreach(area components world vehicles scenarios bus_run report cluster)
   add_subdirectory(${area})
 endforeach()
 
