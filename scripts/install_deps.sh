@@ -12,6 +12,8 @@ packages=(
   chromium  # headless browser for the HTML report test (tests/report)
   libssl-dev  # libcrypto: `plume keys` and the credential checks of DDS Security mode
   clang libfuzzer-14-dev  # scripts/fuzz.sh: the libFuzzer harnesses of tests/fuzz
+  slurm-wlm munge  # tests/cluster: a real single-node Slurm runs the job-array scripts
+  jq  # tests/cluster: compares summary.json files
 )
 
 missing=()
