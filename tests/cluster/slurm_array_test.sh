@@ -22,10 +22,24 @@ source "$source_dir/tests/cluster/compare_with_unsharded.sh"
 tmp=$(mktemp -d /tmp/plume-slurm.XXXXXX)
 chmod 755 "$tmp"
 pids=()
+holders_of_tmp() {  # pids of processes with a file or their cwd in $tmp
+  local fd_dir pid
+  for fd_dir in /proc/[0-9]*/fd; do
+    pid=${fd_dir#/proc/}; pid=${pid%/fd}
+    [ "$pid" = $$ ] && continue
+    if readlink "$fd_dir"/* "/proc/$pid/cwd" 2> /dev/null | grep -q "^$tmp/"; then echo "$pid"; fi
+  done
+}
 stop_all() {
   local status=$?
-  if [ -n "${SLURM_CONF:-}" ] && [ -S "$tmp/munge/munge.socket" ]; then
+  # Jobs first (slurmctld and slurmd must be up to end them), then daemons,
+  # then any job step left holding a file of ours (slurmstepd outlives slurmd).
+  if [ -n "${SLURM_CONF:-}" ] && scontrol ping > /dev/null 2>&1; then
     scancel --quiet --user "$(id -un)" 2> /dev/null || true
+    for _ in $(seq 100); do
+      [ -z "$(squeue -h -o %i 2> /dev/null)" ] && break
+      sleep 0.2
+    done
   fi
   local pid
   for pid in "${pids[@]}"; do kill "$pid" 2> /dev/null || true; done
@@ -34,6 +48,7 @@ stop_all() {
     kill -9 "$pid" 2> /dev/null || true
     wait "$pid" 2> /dev/null || true
   done
+  for pid in $(holders_of_tmp); do kill -9 "$pid" 2> /dev/null || true; done
   rm -rf "$tmp"
   exit "$status"
 }
@@ -59,12 +74,12 @@ free_port() {  # a TCP port nothing listens on
 
 # munge: a fresh key; its socket, pid and seed in the temporary folder.
 mkdir -p "$tmp/munge" "$tmp/state" "$tmp/spool" "$tmp/work"
-chmod 700 "$tmp/munge"
+chmod 755 "$tmp/munge"  # munged wants its socket folder searchable by all
 dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$tmp/munge/munge.key"
 munged --foreground --force --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/munge.socket" \
   --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/munged.seed" \
-  --log-file="$tmp/munged.log" --num-threads=2 &
+  --log-file="$tmp/munged.log" --num-threads=2 2>> "$tmp/munged.log" &
 pids+=($!)
 for _ in $(seq 50); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
 [ -S "$tmp/munge/munge.socket" ] || fail "munged did not create its socket within 5 s"
