@@ -13,13 +13,13 @@ same_batch() {
     diff <(cut -c1-200 "$merged/runs.jsonl") <(cut -c1-200 "$unsharded/runs.jsonl") | head -20 >&2
     return 1
   fi
-  if ! diff <(jq -S 'del(.. | .wall_time_s?)' "$merged/summary.json") \
-            <(jq -S 'del(.. | .wall_time_s?)' "$unsharded/summary.json") > "$merged.summary.diff"; then
+  local differences n
+  if ! differences=$(diff <(jq -S 'del(.. | .wall_time_s?)' "$merged/summary.json") \
+                          <(jq -S 'del(.. | .wall_time_s?)' "$unsharded/summary.json")); then
     echo "FAIL: $merged/summary.json differs from the unsharded batch's (beyond wall_time_s):" >&2
-    head -40 "$merged.summary.diff" >&2
+    head -40 <<< "$differences" >&2
     return 1
   fi
-  local n
   n=$(jq -r .run "$merged/runs.jsonl" | sort -u | wc -l)
   echo "ok: $merged equals the unsharded batch ($n runs, summary equal but for wall_time_s)"
 }

@@ -17,6 +17,10 @@ for tool in slurmctld slurmd munged sbatch scontrol; do
     exit 77
   fi
 done
+if [ "$(id -u)" -ne 0 ]; then
+  echo "skipped: slurmd must run as root to start jobs (run the suite as root, as CI does)"
+  exit 77
+fi
 source "$source_dir/tests/cluster/compare_with_unsharded.sh"
 
 tmp=$(mktemp -d /tmp/plume-slurm.XXXXXX)
@@ -141,16 +145,21 @@ read -r array_job merge_job < <("$source_dir/scripts/cluster/submit.sh" "$tasks"
 echo "submitted array job $array_job ($tasks tasks) and merge job $merge_job"
 
 job_state() { scontrol show job "$1" 2> /dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | head -n 1; }
-while :; do
-  merge_state=$(job_state "$merge_job")
-  case "$merge_state" in
-    COMPLETED) break ;;
-    PENDING | CONFIGURING | RUNNING | COMPLETING | "") ;;
-    *) fail "merge job $merge_job ended $merge_state; $(scontrol show job "$array_job" | grep -E 'JobId|JobState|ExitCode')" ;;
-  esac
-  [ $(($(date +%s) - started)) -lt "$timeout_s" ] || fail "merge job $merge_job not done after $timeout_s s (state ${merge_state:-unknown})"
-  sleep 0.5
-done
+ended_state() {  # JOB's final state, once it has one
+  local state
+  while :; do
+    state=$(job_state "$1")
+    case "$state" in
+      PENDING | CONFIGURING | RUNNING | COMPLETING | "") ;;
+      *) echo "$state"; return ;;
+    esac
+    [ $(($(date +%s) - started)) -lt "$timeout_s" ] || fail "job $1 not done after $timeout_s s (state ${state:-unknown})"
+    sleep 0.5
+  done
+}
+merge_state=$(ended_state "$merge_job")
+[ "$merge_state" = COMPLETED ] \
+  || fail "merge job $merge_job ended $merge_state; $(scontrol show job "$array_job" | grep -E 'JobId|JobState|ExitCode')"
 echo "array and merge took $(($(date +%s) - started)) s"
 
 # Every task ran its own shard (no task ran the whole batch).
@@ -162,3 +171,13 @@ grep -q '<testsuite' "$tmp/work/junit.xml" || fail "the merge wrote no JUnit fil
 "$plume" run "$source_dir/scenarios/smoke.json" --runs "$runs" --out "$tmp/unsharded" --quiet \
   || fail "the unsharded batch failed"
 same_batch "$tmp/work/merged" "$tmp/unsharded" || fail "the merged folder is not the unsharded batch"
+
+# A task that fails cancels the merge: nothing half-merged is written.
+started=$(date +%s)
+read -r array_job merge_job < <("$source_dir/scripts/cluster/submit.sh" 2 \
+  "$source_dir/scenarios/smoke.json" "$tmp/failing" --runs "$runs" --seed not-a-seed) || fail "submit.sh failed"
+merge_state=$(ended_state "$merge_job")
+[ "$merge_state" = CANCELLED ] || fail "after its array failed, merge job $merge_job ended $merge_state, expected CANCELLED"
+[ ! -e "$tmp/failing/merged" ] || fail "the merge of a failed array wrote $tmp/failing/merged"
+grep -q -- "--seed" "$tmp/failing/logs/shard-0.out" || fail "the failed task's log does not name --seed: $(cat "$tmp/failing/logs/shard-0.out")"
+echo "ok: a failed array task cancels the merge (job $merge_job $merge_state)"
