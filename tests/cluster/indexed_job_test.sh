@@ -50,7 +50,7 @@ for index in $(seq $((completions - 1)) -1 0); do
   shard_holds "$RESULTS/shards/$index" "$index" "$completions" "$runs" || fail "shard $index is not its share of the batch"
 done
 sh -c "$merge_command" || fail "the merge command failed"
-grep -q '<testsuite' "$RESULTS/junit.xml" || fail "the merge wrote no JUnit file"
+grep -q '<testcase' "$RESULTS/junit.xml" || fail "the merge wrote no JUnit testcase (smoke.json's expectations)"
 
 "$plume" run "$SCENARIO" --out "$tmp/unsharded" --quiet || fail "the unsharded batch failed"
 same_batch "$RESULTS/merged" "$tmp/unsharded" || fail "the merged folder is not the unsharded batch"

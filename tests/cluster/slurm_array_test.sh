@@ -166,7 +166,7 @@ echo "array and merge took $(($(date +%s) - started)) s"
 for i in $(seq 0 $((tasks - 1))); do
   shard_holds "$tmp/work/shards/$i" "$i" "$tasks" "$runs" || fail "array task $i did not run its shard"
 done
-grep -q '<testsuite' "$tmp/work/junit.xml" || fail "the merge wrote no JUnit file at $tmp/work/junit.xml"
+grep -q '<testcase' "$tmp/work/junit.xml" || fail "the merge wrote no JUnit testcase (smoke.json's expectations) at $tmp/work/junit.xml"
 
 "$plume" run "$source_dir/scenarios/smoke.json" --runs "$runs" --out "$tmp/unsharded" --quiet \
   || fail "the unsharded batch failed"
