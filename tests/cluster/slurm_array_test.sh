@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # A real single-node Slurm on this host runs a batch as a 4-task job array
 # plus the dependent merge (scripts/cluster/submit.sh); the merged folder must
-# equal the unsharded batch.
+# equal the unsharded batch; then an array whose tasks fail must get its
+# merge cancelled, with nothing merged.
 #   tests/cluster/slurm_array_test.sh PLUME SOURCE_DIR
 # Starts munged, slurmctld and slurmd from a temporary folder (config, key,
 # state, spool, logs, sockets on free ports) and stops all three and removes
 # the folder on every exit path. Skips (CTest SKIP_RETURN_CODE 77) only when
-# slurm-wlm or munge is not installed.
+# slurm-wlm or munge is not installed or the user is not root.
 set -euo pipefail
 plume=$(realpath "$1") source_dir=$(realpath "$2")
 runs=8 tasks=4 timeout_s=${PLUME_SLURM_TIMEOUT_S:-240}
