@@ -190,9 +190,13 @@ TEST(SwarmScoring, OnlyScenariosWithSeveralVehiclesGetASwarmSection) {
   table.batch = info;
   const std::string md = table_markdown(g, table);
   EXPECT_NE(md.find("## Swarm"), std::string::npos);
-  EXPECT_NE(md.find("| all declarators | 1 of 2 (50.00 %) | 4 | 1 of 2 (50.00 %) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| SIZ_T | 1 of 2 (50.00 %) | 3 | 1 of 2 (50.00 %) | 5.00 m | 1 of 2 (50.00 %) | 1.00 m |"),
-            std::string::npos) << md;
+  // Rates carry their Wilson intervals; a mean of one run has none.
+  EXPECT_NE(md.find("| all declarators | 1 of 2 (50.00 %) | 4 | 1 of 2 (50.00 % [9.45, 90.55]) |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| SIZ_T | 1 of 2 (50.00 %) | 3 | 1 of 2 (50.00 % [9.45, 90.55]) | 5.00 m | "
+                    "1 of 2 (50.00 % [9.45, 90.55]) | 1.00 m |"),
+            std::string::npos)
+      << md;
 }
 
 // One clock: a vehicle that never declared but came near first starts the
