@@ -1,5 +1,7 @@
 #include "components/message_types.h"
 
+#include "components/dds/guarded_type_support.h"
+
 #include "plume_msgs/msg/LcdpEventPubSubTypes.h"
 #include "plume_msgs/msg/PlumeSnapshotPubSubTypes.h"
 #include "plume_msgs/msg/RunInfoPubSubTypes.h"
@@ -12,11 +14,12 @@
 
 namespace plume::components {
 
-// The name the generated PubSubType registers (which follows -typeros2).
+// The generated PubSubType behind a guard against undecodable payloads
+// (dds/guarded_type_support.h); the name it registers follows -typeros2.
 #define PLUME_MESSAGE_TRAITS(Package, Msg)                                     \
   template <>                                                                  \
   void* MessageTraits<Package::msg::Msg>::new_pubsub_type() {                  \
-    return new Package::msg::Msg##PubSubType();                                \
+    return new dds::GuardedTypeSupport<Package::msg::Msg##PubSubType>();       \
   }                                                                            \
   template <>                                                                  \
   const char* MessageTraits<Package::msg::Msg>::type_name() {                  \

@@ -11,9 +11,11 @@ add_executable(components_tests
   cross_process_lockstep_test.cpp
   bus_equivalence_test.cpp
   sample_origin_test.cpp
+  guarded_type_support_test.cpp
 )
 target_link_libraries(components_tests PRIVATE plume_components_testing GTest::gtest_main plume_warnings)
-target_compile_definitions(components_tests PRIVATE PLUME_LOCKSTEP_PEER="$<TARGET_FILE:lockstep_peer>")
+target_compile_definitions(components_tests PRIVATE PLUME_LOCKSTEP_PEER="$<TARGET_FILE:lockstep_peer>"
+                                                   PLUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(components_tests lockstep_peer)
 gtest_discover_tests(components_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 

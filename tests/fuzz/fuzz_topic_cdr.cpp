@@ -4,6 +4,7 @@
 // through the checks of world/service/sample_checks.h, which must answer
 // without crashing.
 
+#include "components/dds/guarded_type_support.h"
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <cstddef>
@@ -33,11 +34,12 @@ const SampleLimits& limits() {
   return l;
 }
 
-// Decodes `payload` as T with its generated type support; on success hands
-// the sample to `check`.
+// Decodes `payload` as T with the type support the buses register (the
+// generated one behind components/dds/guarded_type_support.h); on success
+// hands the sample to `check`.
 template <class PubSub, class T, class Check>
 void decode(eprosima::fastrtps::rtps::SerializedPayload_t& payload, Check check) {
-  PubSub type;
+  plume::components::dds::GuardedTypeSupport<PubSub> type;
   T sample;
   if (!type.deserialize(&payload, &sample)) return;
   (void)check(sample);
