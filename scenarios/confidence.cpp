@@ -99,4 +99,27 @@ std::optional<Interval> MeanAccumulator::interval() const {
   return Interval{m - half, m + half};
 }
 
+std::optional<double> RatioAccumulator::ratio() const {
+  double y = 0.0, x = 0.0;
+  for (std::size_t i = 0; i < ys_.size(); ++i) y += ys_[i], x += xs_[i];
+  return x > 0.0 ? std::optional<double>(y / x) : std::nullopt;
+}
+
+std::optional<Interval> RatioAccumulator::interval() const {
+  const std::size_t n = ys_.size();
+  if (n < 2) return std::nullopt;
+  const double r = *ratio();
+  double x_sum = 0.0, residual2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x_sum += xs_[i];
+    const double e = ys_[i] - r * xs_[i];
+    residual2 += e * e;
+  }
+  const double nn = static_cast<double>(n);
+  const double x_mean = x_sum / nn;
+  const double se = std::sqrt(residual2 / (nn * (nn - 1.0))) / x_mean;
+  const double half = student_t_quantile(0.5 + 0.5 * kConfidenceLevel, nn - 1.0) * se;
+  return Interval{r - half, r + half};
+}
+
 }  // namespace plume::scenarios

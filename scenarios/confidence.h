@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace plume::scenarios {
 
@@ -52,6 +53,26 @@ class MeanAccumulator {
   double sum_ = 0.0;
   double mean_ = 0.0;  // Welford's running mean, for m2_
   double m2_ = 0.0;  // sum of squared deviations from the running mean
+};
+
+// A ratio of sums over clusters, Σy / Σx (e.g. the mean time between LCDPs:
+// summed intervals over counted intervals, one cluster per run), with the
+// delta-method interval that treats the clusters, not the items, as the
+// independent draws (Cochran, Sampling Techniques, 3rd ed., eq. 6.13):
+// var(r) ≈ Σ(y_i − r x_i)² / (n (n − 1) x̄²), over the n clusters with x > 0,
+// with Student t at n − 1 degrees of freedom.
+class RatioAccumulator {
+ public:
+  void add(double y, double x) {
+    if (!(x > 0.0)) return;
+    ys_.push_back(y);
+    xs_.push_back(x);
+  }
+  std::optional<double> ratio() const;
+  std::optional<Interval> interval() const;  // nullopt for fewer than 2 clusters
+
+ private:
+  std::vector<double> ys_, xs_;
 };
 
 }  // namespace plume::scenarios

@@ -98,6 +98,14 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
   j["mean_t_from_home_s"] = opt(m.mean_t_from_home_s);
   j["mean_t_from_home_s_ci95"] = interval_json(m.mean_t_from_home_s_ci95);
   j["lcdp_statistics"] = lcdp_statistics_to_json(m.lcdps);
+  j["lcdp_statistics"]["mean_interval_s_ci95"] = interval_json(m.lcdp_mean_interval_s_ci95);
+  std::uint32_t lcdps = 0;
+  for (const std::uint32_t c : m.lcdps.contact_origin) lcdps += c;
+  nlohmann::ordered_json shares;
+  for (const auto& [name, count] : j["lcdp_statistics"]["contact_origin"].items()) {
+    shares[name] = interval_json(wilson_interval(count.get<std::uint32_t>(), lcdps));
+  }
+  j["lcdp_statistics"]["contact_origin_share_ci95"] = shares;
   return j;
 }
 
@@ -119,6 +127,7 @@ Summary summary_from_json(const nlohmann::json& j) {
   m.mean_time_to_declare_s = get_opt(j, "mean_time_to_declare_s");
   m.mean_t_from_home_s = get_opt(j, "mean_t_from_home_s");
   m.lcdps = lcdp_statistics_from_json(j.at("lcdp_statistics"));
+  m.lcdp_mean_interval_s_ci95 = get_interval(j.at("lcdp_statistics"), "mean_interval_s_ci95");
   m.success_rate_ci95 = get_interval(j, "success_rate_ci95");
   m.within_2m_share_ci95 = get_interval(j, "within_2m_share_ci95");
   m.within_2_5m_share_ci95 = get_interval(j, "within_2_5m_share_ci95");

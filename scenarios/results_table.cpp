@@ -105,12 +105,15 @@ std::string lcdp_header() {
   return h + "\n" + rule + "\n";
 }
 
-std::string lcdp_line(const std::string& label, const LcdpStatistics& s) {
+std::string lcdp_line(const std::string& label, const Summary& m) {
+  const LcdpStatistics& s = m.lcdps;
   std::uint32_t total = 0;
   for (std::uint32_t c : s.contact_origin) total += c;
   std::string line = "| " + label + " | " + std::to_string(total);
-  for (std::uint32_t c : s.contact_origin) line += " | " + count_of(c, total);
-  line += " | " + (s.intervals() ? fmt("%.1f s", s.interval_sum_s / s.intervals()) : std::string("–"));
+  for (std::uint32_t c : s.contact_origin) line += " | " + count_of(c, total, wilson_interval(c, total));
+  const std::optional<double> mean =
+      s.intervals() ? std::optional<double>(s.interval_sum_s / s.intervals()) : std::nullopt;
+  line += " | " + mean_with_ci("%.1f s", mean, m.lcdp_mean_interval_s_ci95);
   for (std::uint32_t c : s.interval_bins) line += " | " + std::to_string(c);
   return line + " |\n";
 }
@@ -167,9 +170,10 @@ std::string table_markdown(const GroupedSummary& grouped, const TableInfo& info)
         "Every LCDP recorded up to a declarator's declaration (or the end of the mission), by where its "
         "Maintain-Plume episode began — in Find-Plume or as a re-contact on cloverleaf leaf 1, 2 "
         "(cross-flow, up-flow side; leaf 1 is flown first) or 3 (down-flow) — and the time from each LCDP "
-        "to the next, counted per bin.\n\n";
+        "to the next, counted per bin. Brackets: 95 % intervals — Wilson for the shares, and for the mean "
+        "interval a ratio-estimator interval with the runs as the independent draws.\n\n";
   md += lcdp_header();
-  for (const auto& [name, m] : grouped.by_declarator) md += lcdp_line(method_label(name, info), m.lcdps);
+  for (const auto& [name, m] : grouped.by_declarator) md += lcdp_line(method_label(name, info), m);
   if (grouped.by_vehicle.size() > 1) {
     md += "\n## Per vehicle\n\n";
     md += kHeader;

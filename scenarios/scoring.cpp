@@ -65,9 +65,11 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
 Summary summarize(const std::vector<const Score*>& scores) {
   Summary m;
   MeanAccumulator dx, dy, err, td, from_home;
+  RatioAccumulator lcdp_interval;
   for (const Score* s : scores) {
     ++m.runs;
     m.lcdps.add(s->lcdp_stats);
+    lcdp_interval.add(s->lcdp_stats.interval_sum_s, s->lcdp_stats.intervals());
     switch (s->outcome) {
       case Outcome::kSuccess: {
         ++m.success;
@@ -105,6 +107,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
   m.mean_error_m_ci95 = err.interval();
   m.mean_time_to_declare_s_ci95 = td.interval();
   m.mean_t_from_home_s_ci95 = from_home.interval();
+  m.lcdp_mean_interval_s_ci95 = lcdp_interval.interval();
   return m;
 }
 

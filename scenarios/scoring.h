@@ -103,6 +103,9 @@ struct Summary {
   std::optional<Interval> within_2m_share_ci95, within_2_5m_share_ci95, within_5_10m_share_ci95;
   std::optional<Interval> mean_dx_m_ci95, mean_dy_m_ci95, mean_error_m_ci95;
   std::optional<Interval> mean_time_to_declare_s_ci95, mean_t_from_home_s_ci95;
+  // The mean time between LCDPs (lcdps.interval_sum_s / lcdps.intervals()),
+  // its interval with the runs as clusters (RatioAccumulator).
+  std::optional<Interval> lcdp_mean_interval_s_ci95;
 };
 
 Summary summarize(const std::vector<const Score*>& scores);

@@ -158,7 +158,7 @@ namespace {
 TEST(RogueAnnounces, NeverTakeASeat) {
   const Scenario s = short_scenario();
   const RunResult undisturbed = run_single_inprocess(s, 0, run_seed_for(s, 0), RunOptions{});
-  for (const std::vector<std::string> ids :
+  for (const std::vector<std::string>& ids :
        {std::vector<std::string>{"rogue1", "rogue2", "rogue3", "rogue4", "rogue5", "rogue6", "rogue7", "rogue8", "rogue9"},
         std::vector<std::string>{"world/plume"}}) {
     components::InProcessBus bus;

@@ -77,3 +77,30 @@ TEST(MeanAccumulator, IntervalCoversTheTrueMeanAtItsNominalRate) {
 
 }  // namespace
 }  // namespace plume::scenarios
+
+namespace plume::scenarios {
+namespace {
+
+// The ratio of sums and its delta-method interval, checked by hand on three
+// clusters: y = (10, 30, 20), x = (1, 3, 1); r = 60/5 = 12; residuals
+// (−2, −6, 8); Σe² = 104; x̄ = 5/3; se = sqrt(104 / 6) / (5/3) = 2.4980;
+// t_{0.975, 2} = 4.3027.
+TEST(RatioAccumulator, RatioOfSumsWithClusterInterval) {
+  RatioAccumulator r;
+  EXPECT_FALSE(r.ratio());
+  r.add(10.0, 1.0);
+  EXPECT_FALSE(r.interval());
+  r.add(30.0, 3.0);
+  r.add(20.0, 1.0);
+  r.add(5.0, 0.0);  // a run without intervals carries nothing
+  ASSERT_TRUE(r.ratio());
+  EXPECT_DOUBLE_EQ(*r.ratio(), 12.0);
+  const auto ci = r.interval();
+  ASSERT_TRUE(ci);
+  const double half = 4.302653 * std::sqrt(104.0 / 6.0) / (5.0 / 3.0);
+  EXPECT_NEAR(ci->lo, 12.0 - half, 1e-4);
+  EXPECT_NEAR(ci->hi, 12.0 + half, 1e-4);
+}
+
+}  // namespace
+}  // namespace plume::scenarios
