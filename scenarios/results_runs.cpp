@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenarios/json_whole.h"
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -57,8 +59,8 @@ Score score_from_json(const json& j) {
   if (!j.is_object()) throw std::runtime_error("not a JSON object");
   Score s;
   try {
-    s.run = j.at("run").get<std::uint32_t>();
-    s.seed = j.at("seed").get<std::uint64_t>();
+    s.run = whole_number_at<std::uint32_t>(j, "run");
+    s.seed = whole_number_at<std::uint64_t>(j, "seed");
     s.vehicle = j.at("vehicle").get<std::string>();
     s.declarator = j.at("declarator").get<std::string>();
     const auto outcome = outcome_from_string(j.at("outcome").get<std::string>());
@@ -75,9 +77,9 @@ Score score_from_json(const json& j) {
     // Absent from lines written before the swarm's clock and separation were kept.
     if (j.contains("near_source_t_s")) s.near_source_t_s = get_opt(j, "near_source_t_s");
     if (j.contains("closest_neighbour_m")) s.closest_neighbour_m = get_opt(j, "closest_neighbour_m");
-    s.lcdps = j.at("lcdps").get<std::uint32_t>();
-    s.lcdp_stats.contact_origin = j.at("contact_leaf").get<decltype(s.lcdp_stats.contact_origin)>();
-    s.lcdp_stats.interval_bins = j.at("lcdp_interval_bins").get<decltype(s.lcdp_stats.interval_bins)>();
+    s.lcdps = whole_number_at<std::uint32_t>(j, "lcdps");
+    s.lcdp_stats.contact_origin = whole_numbers_at<decltype(s.lcdp_stats.contact_origin)>(j, "contact_leaf");
+    s.lcdp_stats.interval_bins = whole_numbers_at<decltype(s.lcdp_stats.interval_bins)>(j, "lcdp_interval_bins");
     s.lcdp_stats.interval_sum_s = j.at("lcdp_interval_sum_s").get<double>();
     if (j.contains("reason")) s.reason = j.at("reason").get<std::string>();
   } catch (const json::exception& e) {
@@ -89,7 +91,7 @@ Score score_from_json(const json& j) {
 std::optional<LineIdentity> identity_from_json(const json& j) {
   if (!j.contains("scenario_digest") && !j.contains("master_seed")) return std::nullopt;
   try {
-    return LineIdentity{j.at("scenario_digest").get<std::string>(), j.at("master_seed").get<std::uint64_t>()};
+    return LineIdentity{j.at("scenario_digest").get<std::string>(), whole_number_at<std::uint64_t>(j, "master_seed")};
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("bad line identity: ") + e.what());
   }

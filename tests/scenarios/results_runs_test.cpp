@@ -54,6 +54,32 @@ TEST(RunsJsonl, LineRoundTripsExactlyWithNullsForAbsentFields) {
             0u);
 }
 
+// Found by fuzzing: a whole-number field holding a float out of range (or an
+// integer too large for its type) is an error naming the field, not a cast
+// out of range (undefined behaviour) or a silent wrap.
+TEST(RunsJsonl, OutOfRangeWholeNumbersAreRefusedByName) {
+  const std::string good = score_to_json_line(make(1, Outcome::kOverTime), kIdentity);
+  auto with = [&](const std::string& key, const std::string& value) {
+    nlohmann::json j = nlohmann::json::parse(good);
+    j[key] = nlohmann::json::parse(value);
+    return j.dump();
+  };
+  auto error_of = [](const std::string& line) -> std::string {
+    try {
+      score_from_json_line(line);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of(with("seed", "13278713582453266490040432")).find("seed: expected a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("run", "5000000000")).find("run: expected at most 4294967295"), std::string::npos);
+  EXPECT_NE(error_of(with("lcdps", "-3")).find("lcdps: expected a whole number"), std::string::npos);
+  EXPECT_NE(error_of(with("contact_leaf", "[1, 2.5, 0, 0]")).find("contact_leaf/1"), std::string::npos);
+  EXPECT_EQ(error_of(good), "");
+}
+
 TEST(RunsJsonl, WriterPutsRunsInSequenceOrderWhateverOrderTheyFinish) {
   const auto dir = testing::scratch_dir();
   {
