@@ -99,9 +99,29 @@ struct SecureRunTest : ::testing::Test {
     if (secure) o.security_dir = keys->string();
     return o;
   }
-  RunResult run(const ProcessRunOptions& o) const {
+  RunResult run_once(const ProcessRunOptions& o) const {
     const Scenario s = load_scenario_file(*scenario_path);
     return run_in_processes(o, s, 0, run_seed_for(s, 0), RunOptions{});
+  }
+  // A secure run that never starts is retried once on a fresh domain: Fast
+  // DDS 2.9 participants that discover each other at the same instant
+  // sometimes never finish the authentication handshake (README "Security";
+  // the runs stagger their processes, which makes it rare, not impossible —
+  // 1 of 3 fresh-clone suites here on a loaded machine). A second stall fails.
+  static constexpr int kSecureAttempts = 2;
+  static ProcessRunOptions on_fresh_domain(ProcessRunOptions o) {
+    o.domain_base = components::testing::test_domain_id(o.domain_base + 100);
+    return o;
+  }
+  RunResult run(const ProcessRunOptions& o) const {
+    if (o.security_dir.empty()) return run_once(o);
+    try {
+      return run_once(o);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "secure run on domain %u did not start (%s); retrying once on another domain\n",
+                   o.domain_base, e.what());
+      return run_once(on_fresh_domain(o));
+    }
   }
   std::string lines(const RunResult& r) const { return scored_lines(load_scenario_file(*scenario_path), r); }
 
@@ -111,16 +131,29 @@ struct SecureRunTest : ::testing::Test {
   // meet the next run.
   std::string run_beside_hostile(std::uint32_t offset, const std::vector<std::string>& hostile_args,
                                  RunResult& result) const {
-    const ProcessRunOptions o = options(offset, true);
+    ProcessRunOptions o = options(offset, true);
     const fs::path report = temp_dir("hostile-" + std::to_string(offset)) / "report.txt";
-    std::vector<std::string> argv{PLUME_HOSTILE_PEER, std::to_string(o.domain_base), "secure2/0"};
-    argv.insert(argv.end(), hostile_args.begin(), hostile_args.end());
-    ChildProcess hostile(argv, report.string());
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the attacker is there first
-    result = run(o);
-    hostile.terminate();
-    EXPECT_EQ(hostile.wait(), 0);
-    return read_file(report);
+    for (int attempt = 1;; ++attempt) {
+      // The attacker moves with the run when a stalled start is retried.
+      std::vector<std::string> argv{PLUME_HOSTILE_PEER, std::to_string(o.domain_base), "secure2/0"};
+      argv.insert(argv.end(), hostile_args.begin(), hostile_args.end());
+      ChildProcess hostile(argv, report.string());
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the attacker is there first
+      try {
+        result = run_once(o);
+      } catch (const std::exception& e) {
+        hostile.terminate();
+        hostile.wait();
+        if (attempt == kSecureAttempts) throw;
+        std::fprintf(stderr, "secure run beside the attacker on domain %u did not start (%s); retrying once\n",
+                     o.domain_base, e.what());
+        o = on_fresh_domain(o);
+        continue;
+      }
+      hostile.terminate();
+      EXPECT_EQ(hostile.wait(), 0);
+      return read_file(report);
+    }
   }
 };
 std::string* SecureRunTest::scenario_path = nullptr;
