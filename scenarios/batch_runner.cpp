@@ -29,20 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json read_json_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BatchError("cannot read " + path.string());
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (json_nesting_depth(text).over_limit) {
-    throw BatchError(path.string() + ": nested deeper than " + std::to_string(kMaxScenarioNestingDepth) +
-                     " levels: not a file plume writes");
-  }
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    throw BatchError(path.string() + ": " + e.what());
-  }
-}
 
 // The scenario without its run count and expectations: a folder may be
 // resumed with more runs, or judged by edited expectations.
@@ -102,6 +88,21 @@ std::map<std::string, std::string> labels_of(const Scenario& scenario) {
 }
 
 }  // namespace
+
+nlohmann::json read_json_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BatchError("cannot read " + path.string());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (json_nesting_depth(text).over_limit) {
+    throw BatchError(path.string() + ": nested deeper than " + std::to_string(kMaxScenarioNestingDepth) +
+                     " levels: not a file plume writes");
+  }
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    throw BatchError(path.string() + ": " + e.what());
+  }
+}
 
 std::vector<std::uint32_t> shard_run_indices(std::uint32_t runs, std::uint32_t shard_index,
                                              std::uint32_t shard_count) {

@@ -14,6 +14,8 @@
 
 #include <cstdint>
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -56,6 +58,10 @@ struct BatchResult {
 // The run indices of one shard, in the order they are written.
 std::vector<std::uint32_t> shard_run_indices(std::uint32_t runs, std::uint32_t shard_index,
                                              std::uint32_t shard_count);
+
+// A JSON file of a results (or sweep) folder, nesting depth checked before it
+// is parsed (json_depth.h); throws BatchError naming the file.
+nlohmann::json read_json_file(const std::filesystem::path& path);
 
 // Parses "I/N" (0 <= I < N); throws BatchError.
 std::pair<std::uint32_t, std::uint32_t> parse_shard(const std::string& text);

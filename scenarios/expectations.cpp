@@ -35,12 +35,6 @@ std::string escape_pointer_token(const std::string& s) {
   return out;
 }
 
-std::optional<Interval> interval_at(const json& row, const std::string& key) {
-  const auto it = row.find(key);
-  if (it == row.end() || !it->is_array() || it->size() != 2) return std::nullopt;
-  return Interval{(*it)[0].get<double>(), (*it)[1].get<double>()};
-}
-
 std::optional<double> number_at(const json& row, const std::string& key) {
   const auto it = row.find(key);
   if (it == row.end() || !it->is_number()) return std::nullopt;
@@ -63,12 +57,12 @@ void figure_of(const json& row, const std::string& metric, bool swarm, std::opti
       if (metric != m) continue;
       const auto success = row.at("success").get<std::uint32_t>();
       if (success) value = row.at(count).get<double>() / success;
-      interval = interval_at(row, std::string(m) + "_ci95");
+      interval = interval_from_json(row, std::string(m) + "_ci95");
       return;
     }
   }
   value = number_at(row, metric);
-  interval = interval_at(row, metric + "_ci95");
+  interval = interval_from_json(row, metric + "_ci95");
 }
 
 std::string joined(const std::vector<std::string>& names) {

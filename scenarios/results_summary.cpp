@@ -20,14 +20,17 @@ nlohmann::ordered_json interval_json(const std::optional<Interval>& v) {
   return v ? nlohmann::ordered_json::array({v->lo, v->hi}) : nlohmann::ordered_json(nullptr);
 }
 
-// Absent in folders written before intervals were reported: none.
-std::optional<Interval> get_interval(const nlohmann::json& j, const char* key) {
+}  // namespace
+
+std::optional<Interval> interval_from_json(const nlohmann::json& j, const std::string& key) {
   if (!j.contains(key)) return std::nullopt;
   const auto& v = j.at(key);
   if (v.is_null()) return std::nullopt;
-  if (!v.is_array() || v.size() != 2) throw std::runtime_error(std::string(key) + ": expected [lo, hi] or null");
+  if (!v.is_array() || v.size() != 2) throw std::runtime_error(key + ": expected [lo, hi] or null");
   return Interval{v[0].get<double>(), v[1].get<double>()};
 }
+
+namespace {
 
 std::optional<double> get_opt(const nlohmann::json& j, const char* key) {
   const auto& v = j.at(key);
@@ -127,16 +130,16 @@ Summary summary_from_json(const nlohmann::json& j) {
   m.mean_time_to_declare_s = get_opt(j, "mean_time_to_declare_s");
   m.mean_t_from_home_s = get_opt(j, "mean_t_from_home_s");
   m.lcdps = lcdp_statistics_from_json(j.at("lcdp_statistics"));
-  m.lcdp_mean_interval_s_ci95 = get_interval(j.at("lcdp_statistics"), "mean_interval_s_ci95");
-  m.success_rate_ci95 = get_interval(j, "success_rate_ci95");
-  m.within_2m_share_ci95 = get_interval(j, "within_2m_share_ci95");
-  m.within_2_5m_share_ci95 = get_interval(j, "within_2_5m_share_ci95");
-  m.within_5_10m_share_ci95 = get_interval(j, "within_5_10m_share_ci95");
-  m.mean_dx_m_ci95 = get_interval(j, "mean_dx_m_ci95");
-  m.mean_dy_m_ci95 = get_interval(j, "mean_dy_m_ci95");
-  m.mean_error_m_ci95 = get_interval(j, "mean_error_m_ci95");
-  m.mean_time_to_declare_s_ci95 = get_interval(j, "mean_time_to_declare_s_ci95");
-  m.mean_t_from_home_s_ci95 = get_interval(j, "mean_t_from_home_s_ci95");
+  m.lcdp_mean_interval_s_ci95 = interval_from_json(j.at("lcdp_statistics"), "mean_interval_s_ci95");
+  m.success_rate_ci95 = interval_from_json(j, "success_rate_ci95");
+  m.within_2m_share_ci95 = interval_from_json(j, "within_2m_share_ci95");
+  m.within_2_5m_share_ci95 = interval_from_json(j, "within_2_5m_share_ci95");
+  m.within_5_10m_share_ci95 = interval_from_json(j, "within_5_10m_share_ci95");
+  m.mean_dx_m_ci95 = interval_from_json(j, "mean_dx_m_ci95");
+  m.mean_dy_m_ci95 = interval_from_json(j, "mean_dy_m_ci95");
+  m.mean_error_m_ci95 = interval_from_json(j, "mean_error_m_ci95");
+  m.mean_time_to_declare_s_ci95 = interval_from_json(j, "mean_time_to_declare_s_ci95");
+  m.mean_t_from_home_s_ci95 = interval_from_json(j, "mean_t_from_home_s_ci95");
   return m;
 }
 
@@ -198,15 +201,15 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_closest_approach_m = get_opt(j, "mean_closest_approach_m");
   m.runs_below_min_separation = j.at("runs_below_min_separation").get<std::uint32_t>();
   m.below_min_separation_rate = j.at("below_min_separation_rate").get<double>();
-  m.consensus_success_rate_ci95 = get_interval(j, "consensus_success_rate_ci95");
-  m.best_success_rate_ci95 = get_interval(j, "best_success_rate_ci95");
-  m.below_min_separation_rate_ci95 = get_interval(j, "below_min_separation_rate_ci95");
-  m.mean_consensus_error_m_ci95 = get_interval(j, "mean_consensus_error_m_ci95");
-  m.mean_best_error_m_ci95 = get_interval(j, "mean_best_error_m_ci95");
-  m.mean_error_m_ci95 = get_interval(j, "mean_error_m_ci95");
-  m.mean_first_from_home_s_ci95 = get_interval(j, "mean_first_from_home_s_ci95");
-  m.mean_first_t_d_s_ci95 = get_interval(j, "mean_first_t_d_s_ci95");
-  m.mean_closest_approach_m_ci95 = get_interval(j, "mean_closest_approach_m_ci95");
+  m.consensus_success_rate_ci95 = interval_from_json(j, "consensus_success_rate_ci95");
+  m.best_success_rate_ci95 = interval_from_json(j, "best_success_rate_ci95");
+  m.below_min_separation_rate_ci95 = interval_from_json(j, "below_min_separation_rate_ci95");
+  m.mean_consensus_error_m_ci95 = interval_from_json(j, "mean_consensus_error_m_ci95");
+  m.mean_best_error_m_ci95 = interval_from_json(j, "mean_best_error_m_ci95");
+  m.mean_error_m_ci95 = interval_from_json(j, "mean_error_m_ci95");
+  m.mean_first_from_home_s_ci95 = interval_from_json(j, "mean_first_from_home_s_ci95");
+  m.mean_first_t_d_s_ci95 = interval_from_json(j, "mean_first_t_d_s_ci95");
+  m.mean_closest_approach_m_ci95 = interval_from_json(j, "mean_closest_approach_m_ci95");
   return m;
 }
 

@@ -30,6 +30,9 @@ struct BatchInfo {
 };
 
 nlohmann::ordered_json summary_to_json(const Summary& summary);
+// A `<field>_ci95` of a summary row: [lo, hi], or none when absent (folders
+// written before intervals were reported) or null; anything else throws.
+std::optional<Interval> interval_from_json(const nlohmann::json& row, const std::string& key);
 // Reads the fields summary_to_json writes (for merge and tests).
 Summary summary_from_json(const nlohmann::json& j);
 

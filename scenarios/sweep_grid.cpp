@@ -59,9 +59,9 @@ std::string slug(const std::string& text) {
   return out.substr(0, 40);
 }
 
-std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
-
 }  // namespace
+
+std::string sweep_value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
 SweepParameter parse_sweep_parameter(const std::string& text) {
   const auto eq = text.find('=');
@@ -117,8 +117,8 @@ std::vector<SweepPoint> sweep_grid(const std::vector<SweepParameter>& parameters
       const json& v = parameters[k].values[picks[k]];
       point.values.push_back(v);
       const std::string name = last_token(parameters[k].pointer);
-      point.label += (k ? " " : "") + name + "=" + value_text(v);
-      point.folder += "_" + slug(name) + "-" + slug(value_text(v));
+      point.label += (k ? " " : "") + name + "=" + sweep_value_text(v);
+      point.folder += "_" + slug(name) + "-" + slug(sweep_value_text(v));
     }
     grid.push_back(std::move(point));
   }

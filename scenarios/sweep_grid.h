@@ -30,6 +30,9 @@ struct SweepPoint {
   std::string folder;                  // "003_epsilon_m-4_n_min-6": the point's results folder name
 };
 
+// A value as labels and tables print it: a string bare, anything else as JSON.
+std::string sweep_value_text(const nlohmann::json& value);
+
 std::vector<SweepPoint> sweep_grid(const std::vector<SweepParameter>& parameters);
 
 // The resolved scenario with the point's values set. Throws

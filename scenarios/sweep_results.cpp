@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "scenarios/results_summary.h"
+
 namespace plume::scenarios {
 
 namespace {
@@ -19,9 +21,8 @@ std::string with_ci(const json& row, const std::string& key, const char* format,
   const auto v = row.find(key);
   if (v == row.end() || !v->is_number()) return "–";
   std::string s = fmt(format, scale * v->get<double>());
-  const auto ci = row.find(key + "_ci95");
-  if (ci != row.end() && ci->is_array() && ci->size() == 2) {
-    s += " [" + fmt(format, scale * (*ci)[0].get<double>()) + ", " + fmt(format, scale * (*ci)[1].get<double>()) + "]";
+  if (const auto ci = interval_from_json(row, key + "_ci95")) {
+    s += " [" + fmt(format, scale * ci->lo) + ", " + fmt(format, scale * ci->hi) + "]";
   }
   return s;
 }
@@ -30,14 +31,11 @@ std::string within_2m(const json& row) {
   const auto success = row.value("success", 0u);
   if (!success) return "–";
   std::string s = fmt("%.1f %%", 100.0 * row.value("within_2m", 0u) / success);
-  const auto ci = row.find("within_2m_share_ci95");
-  if (ci != row.end() && ci->is_array() && ci->size() == 2) {
-    s += " [" + fmt("%.1f", 100.0 * (*ci)[0].get<double>()) + ", " + fmt("%.1f", 100.0 * (*ci)[1].get<double>()) + "]";
+  if (const auto ci = interval_from_json(row, "within_2m_share_ci95")) {
+    s += " [" + fmt("%.1f", 100.0 * ci->lo) + ", " + fmt("%.1f", 100.0 * ci->hi) + "]";
   }
   return s;
 }
-
-std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
 }  // namespace
 
@@ -82,7 +80,7 @@ std::string sweep_markdown(const json& sweep) {
         ". Parameters:\n\n";
   for (const auto& p : params) {
     std::string values;
-    for (const auto& v : p.at("values")) values += (values.empty() ? "" : ", ") + value_text(v);
+    for (const auto& v : p.at("values")) values += (values.empty() ? "" : ", ") + sweep_value_text(v);
     md += "* `" + p.at("pointer").get<std::string>() + "`: " + values + "\n";
   }
   md += "\nBrackets: 95 % confidence intervals (Wilson score for rates and shares, Student t for means). "
@@ -105,7 +103,7 @@ std::string sweep_markdown(const json& sweep) {
     md += " success rate (%) | mean error (m) | within 2 m | T̄_D (s) |\n" + rule + "---|---|---|---|\n";
     for (const auto& point : sweep.at("points")) {
       md += "| " + point.at("folder").get<std::string>() + " |";
-      for (const auto& p : params) md += " " + value_text(point.at("values").at(p.at("pointer").get<std::string>())) + " |";
+      for (const auto& p : params) md += " " + sweep_value_text(point.at("values").at(p.at("pointer").get<std::string>())) + " |";
       const auto it = point.at("declarators").find(name);
       if (it == point.at("declarators").end()) {
         md += " – | – | – | – |\n";

@@ -1,10 +1,8 @@
 #include "scenarios/cli/expectation_verdict.h"
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
 
+#include "scenarios/batch_runner.h"
 #include "scenarios/durable_write.h"
 #include "scenarios/results_files.h"
 
@@ -14,11 +12,7 @@ int judge_expectations(const Scenario& scenario, const std::filesystem::path& re
                        const std::string& junit_path) {
   if (scenario.expect.empty() && junit_path.empty()) return 0;
   const std::filesystem::path summary_path = results_dir / results_files::kSummary;
-  std::ifstream in(summary_path);
-  if (!in) throw std::runtime_error(summary_path.string() + ": cannot read the summary to judge the expectations");
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto summary = nlohmann::json::parse(text.str());
+  const nlohmann::json summary = read_json_file(summary_path);
   const std::vector<ExpectationResult> results = check_expectations(scenario.expect, summary);
   std::size_t failed = 0;
   for (const ExpectationResult& r : results) {

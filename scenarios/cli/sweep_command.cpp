@@ -3,10 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,16 +43,6 @@ struct SweepArgs {
   std::string bus;
 };
 
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return json::parse(text.str());
-  } catch (const json::exception& e) {
-    throw BatchError(path.string() + ": " + e.what());
-  }
-}
 
 // Every point's scenario, each validated before anything runs; all problems at once.
 std::vector<Scenario> point_scenarios(const SweepArgs& a, const Scenario& base,
@@ -112,7 +100,7 @@ int sweep_command(const SweepArgs& a, const RunFunctionFactory& bus, const After
                                       !a.independent_seeds);
     const fs::path sweep_path = dir / results_files::kSweep;
     if (fs::exists(sweep_path)) {
-      const json earlier = read_json(sweep_path);
+      const json earlier = read_json_file(sweep_path);
       if (earlier.value("plan", json()) != plan) {
         throw BatchError(dir.string() + " holds another sweep (" + sweep_path.string() +
                          ": other scenario, parameters, runs or seed); choose another --out");
@@ -137,7 +125,7 @@ int sweep_command(const SweepArgs& a, const RunFunctionFactory& bus, const After
       const BatchResult r = run_batch(scenarios[i], o, point_run);
       if (r.runs_resumed) std::printf("  resumed %u completed runs, ran %u\n", r.runs_resumed, r.runs_executed);
       if (after_point) after_point(point_dir);
-      results.push_back({grid[i], scenarios[i].master_seed, read_json(point_dir / results_files::kSummary)});
+      results.push_back({grid[i], scenarios[i].master_seed, read_json_file(point_dir / results_files::kSummary)});
     }
     const json sweep = sweep_file_json(base.name, plan, results);
     write_text_file_atomically(sweep_path, sweep.dump(2) + "\n");

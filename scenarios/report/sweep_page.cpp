@@ -3,14 +3,12 @@
 // the first parameter, with 95 % intervals as error bars.
 
 #include <algorithm>
-#include <fstream>
 #include <map>
-#include <sstream>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "plume_version.h"
+#include "scenarios/batch_runner.h"
 #include "scenarios/durable_write.h"
 #include "scenarios/report/figure_sweep.h"
 #include "scenarios/report/markdown_html.h"
@@ -19,6 +17,8 @@
 #include "scenarios/report/report.h"
 #include "scenarios/report/svg_writer.h"
 #include "scenarios/results_files.h"
+#include "scenarios/results_summary.h"
+#include "scenarios/sweep_grid.h"
 #include "scenarios/sweep_results.h"
 
 namespace plume::scenarios::report {
@@ -27,24 +27,11 @@ namespace {
 
 using nlohmann::json;
 
-json read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": missing (not a sweep folder?)");
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return json::parse(text.str());
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
-  }
-}
 
-std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
-
-std::optional<Interval> interval_of(const json& row, const std::string& key, double scale) {
-  const auto it = row.find(key);
-  if (it == row.end() || !it->is_array() || it->size() != 2) return std::nullopt;
-  return Interval{scale * (*it)[0].get<double>(), scale * (*it)[1].get<double>()};
+std::optional<Interval> scaled_interval(const json& row, const std::string& key, double scale) {
+  const std::optional<Interval> ci = interval_from_json(row, key);
+  if (!ci) return std::nullopt;
+  return Interval{scale * ci->lo, scale * ci->hi};
 }
 
 struct Metric {
@@ -90,7 +77,7 @@ std::string plots_html(const json& sweep) {
   std::vector<std::string> ticks;
   for (std::size_t i = 0; i < first_values.size(); ++i) {
     xs.push_back(numeric ? first_values[i].get<double>() : static_cast<double>(i));
-    if (!numeric) ticks.push_back(value_text(first_values[i]));
+    if (!numeric) ticks.push_back(sweep_value_text(first_values[i]));
   }
   auto x_index = [&](const json& v) {
     for (std::size_t i = 0; i < first_values.size(); ++i)
@@ -104,12 +91,13 @@ std::string plots_html(const json& sweep) {
     std::string name;
     for (std::size_t k = 1; k < params.size(); ++k) {
       const std::string ptr = params[k].at("pointer").get<std::string>();
-      name += (name.empty() ? "" : " ") + ptr.substr(ptr.rfind('/') + 1) + "=" + value_text(point.at("values").at(ptr));
+      name += (name.empty() ? "" : " ") + ptr.substr(ptr.rfind('/') + 1) + "=" + sweep_value_text(point.at("values").at(ptr));
     }
     return name;
   };
   for (const auto& p : points) {
-    if (series_of.emplace(series_name(p), series_names.size()).second) series_names.push_back(series_name(p));
+    std::string name = series_name(p);
+    if (series_of.emplace(name, series_names.size()).second) series_names.push_back(std::move(name));
   }
   std::vector<std::string> declarators;
   for (const auto& p : points) {
@@ -138,7 +126,7 @@ std::string plots_html(const json& sweep) {
         SweepSeries& series = spec.series[series_of.at(series_name(p))];
         if (xi >= xs.size()) continue;
         series.y[xi] = value_of(*it, m);
-        series.ci[xi] = interval_of(*it, m.ci_key, m.scale);
+        series.ci[xi] = scaled_interval(*it, m.ci_key, m.scale);
       }
       html += figure(sweep_plot_svg(spec), escape_xml(std::string(m.label)) + " of " +
                                                escape_xml(declarator_display_name(d)) + "; bars: 95 % intervals.");
@@ -151,7 +139,7 @@ std::string plots_html(const json& sweep) {
 }  // namespace
 
 std::string sweep_report_html(const std::filesystem::path& sweep_dir) {
-  const json sweep = read_json(sweep_dir / results_files::kSweep);
+  const json sweep = read_json_file(sweep_dir / results_files::kSweep);
   std::string html = page_head("plume-swarm sweep: " + sweep.at("scenario").get<std::string>());
   html += "<header>\n<h1>Sweep: " + escape_xml(sweep.at("scenario").get<std::string>()) + "</h1>\n</header>\n";
   html += section("table", "Every point", "<div class=\"table-wrap\">" + markdown_to_html(sweep_markdown(sweep), 1) +
