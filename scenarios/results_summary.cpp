@@ -154,6 +154,11 @@ nlohmann::ordered_json swarm_summary_to_json(const SwarmSummary& m) {
   j["best_success"] = m.best_success;
   j["best_success_rate"] = m.best_success_rate;
   j["best_success_rate_ci95"] = interval_json(m.best_success_rate_ci95);
+  j["first_success"] = m.first_success;
+  j["first_success_rate"] = m.first_success_rate;
+  j["first_success_rate_ci95"] = interval_json(m.first_success_rate_ci95);
+  j["mean_first_error_m"] = opt(m.mean_first_error_m);
+  j["mean_first_error_m_ci95"] = interval_json(m.mean_first_error_m_ci95);
   j["mean_consensus_error_m"] = opt(m.mean_consensus_error_m);
   j["mean_consensus_error_m_ci95"] = interval_json(m.mean_consensus_error_m_ci95);
   j["mean_best_error_m"] = opt(m.mean_best_error_m);
@@ -210,6 +215,14 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_first_from_home_s_ci95 = interval_from_json(j, "mean_first_from_home_s_ci95");
   m.mean_first_t_d_s_ci95 = interval_from_json(j, "mean_first_t_d_s_ci95");
   m.mean_closest_approach_m_ci95 = interval_from_json(j, "mean_closest_approach_m_ci95");
+  // Folders written before the first declaration's error was scored lack it.
+  if (j.contains("first_success")) {
+    m.first_success = j.at("first_success").get<std::uint32_t>();
+    m.first_success_rate = j.at("first_success_rate").get<double>();
+    m.first_success_rate_ci95 = interval_from_json(j, "first_success_rate_ci95");
+    m.mean_first_error_m = get_opt(j, "mean_first_error_m");
+    m.mean_first_error_m_ci95 = interval_from_json(j, "mean_first_error_m_ci95");
+  }
   return m;
 }
 

@@ -23,6 +23,7 @@ std::string swarm_run_to_json_line(const SwarmRunScore& r, const LineIdentity& i
   j["first_from_home_s"] = opt(r.first_from_home_s);
   j["near_source_t_s"] = opt(r.near_source_t_s);
   j["first_t_d_s"] = opt(r.first_t_d_s);
+  j["first_error_m"] = opt(r.first_error_m);
   j["best_error_m"] = opt(r.best_error_m);
   j["mean_error_m"] = opt(r.mean_error_m);
   j["consensus_dx_m"] = r.consensus_d_m ? nlohmann::ordered_json(r.consensus_d_m->x()) : nlohmann::ordered_json(nullptr);

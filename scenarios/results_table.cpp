@@ -121,9 +121,10 @@ std::string lcdp_line(const std::string& label, const Summary& m) {
 constexpr const char* kSwarmHeader =
     "| Declarator | Runs with a declaration | Declarations | Consensus within 10 m | Consensus error "
     "| Best within 10 m | Best error | Mean error "
+    "| First declaration within 10 m | First declaration error "
     "| First declaration (T̄_D, from the swarm's first within 10 m; from leaving home) "
     "| Closest approach (least; mean) | Runs below the minimum separation |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 
 std::string swarm_line(const std::string& label, const SwarmSummary& m) {
@@ -132,7 +133,9 @@ std::string swarm_line(const std::string& label, const SwarmSummary& m) {
          mean_with_ci("%.2f m", m.mean_consensus_error_m, m.mean_consensus_error_m_ci95) + " | " +
          count_of(m.best_success, m.runs, m.best_success_rate_ci95) + " | " +
          mean_with_ci("%.2f m", m.mean_best_error_m, m.mean_best_error_m_ci95) + " | " +
-         mean_with_ci("%.2f m", m.mean_error_m, m.mean_error_m_ci95) + " | T̄_D = " +
+         mean_with_ci("%.2f m", m.mean_error_m, m.mean_error_m_ci95) + " | " +
+         count_of(m.first_success, m.runs, m.first_success_rate_ci95) + " | " +
+         mean_with_ci("%.2f m", m.mean_first_error_m, m.mean_first_error_m_ci95) + " | T̄_D = " +
          mean_with_ci("%.2f s", m.mean_first_t_d_s, m.mean_first_t_d_s_ci95) + "; from leaving home " +
          mean_with_ci("%.2f s", m.mean_first_from_home_s, m.mean_first_from_home_s_ci95) + " | " +
          opt_m(m.min_closest_approach_m) + "; " +

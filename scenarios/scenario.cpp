@@ -18,6 +18,7 @@ std::vector<std::string> declarator_names(const VehicleSpec& v) {
   std::vector<std::string> names;
   if (v.agent.siz_t.enabled) names.emplace_back("siz_t");
   if (v.agent.siz_f.enabled) names.emplace_back("siz_f");
+  if (v.agent.cooperation.siz_f.enabled) names.emplace_back("swarm_siz_f");
   return names;
 }
 
@@ -31,6 +32,11 @@ std::vector<std::pair<std::string, std::string>> declarator_labels(const Vehicle
   if (v.agent.siz_f.enabled) {
     std::snprintf(buf, sizeof buf, "ε_F = %g m, N_min = %d", v.agent.siz_f.epsilon_m, v.agent.siz_f.n_min);
     labels.emplace_back("siz_f", buf);
+  }
+  if (v.agent.cooperation.siz_f.enabled) {
+    std::snprintf(buf, sizeof buf, "over the swarm's LCDPs, ε_F = %g m, N_min = %d", v.agent.cooperation.siz_f.epsilon_m,
+                  v.agent.cooperation.siz_f.n_min);
+    labels.emplace_back("swarm_siz_f", buf);
   }
   return labels;
 }

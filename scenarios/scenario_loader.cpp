@@ -186,7 +186,7 @@ Scenario scenario_from_json(json doc, const std::string& source) {
                           "expected a point inside the area, found " + doc["vehicles"][i]["home_m"].dump()));
     }
     if (declarator_names(v).empty()) {
-      errors.push_back(at(source, base, "expected at least one enabled declarator (siz_t or siz_f), found none"));
+      errors.push_back(at(source, base, "expected at least one enabled declarator (siz_t, siz_f or cooperation.siz_f), found none"));
     }
     if (v.agent.autopilot.speed_command_max_mps > v.agent.dynamics.speed_max_mps) {
       errors.push_back(at(source, base + "/autopilot/speed_command_max_mps",

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "scenarios/closest_approach.h"
@@ -50,6 +52,17 @@ struct Slot {
   std::vector<world::StepSample> step_samples;  // what the world measured there
   std::vector<vehicles::Sample> samples;        // ... as the agent absorbs it
   std::vector<Eigen::Vector2d> neighbours_m;    // for the next period, from the last one
+};
+
+// What a vehicle published while absorbing one period, for the others to take
+// before absorbing the next (the world service's relay, world/service/swarm_relay.h).
+struct SharedLcdp {
+  std::size_t from = 0;  // slot
+  vehicles::Lcdp lcdp;
+};
+struct SharedDeclaration {
+  std::size_t from = 0;
+  std::string_view declarator;
 };
 
 }  // namespace
@@ -97,6 +110,9 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
   members.reserve(slots.size());
   for (auto& s : slots) s->neighbours_m.reserve(slots.size());
   ClosestApproach closest(slots.size());
+  // Published while absorbing the last period (by vehicle id, then order), and this one's.
+  std::vector<SharedLcdp> shared_lcdps, next_lcdps;
+  std::vector<SharedDeclaration> shared_declarations, next_declarations;
 
   while (!window.over(plume.time_s())) {
     period.clear();
@@ -113,6 +129,8 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
     if (period.empty()) break;
 
     world::advance_period(plume, n_steps, period.data(), period.size());
+    next_lcdps.clear();
+    next_declarations.clear();
     for (std::size_t i = 0; i < members.size(); ++i) {
       for (std::size_t o = i + 1; o < members.size(); ++o) {
         closest.observe_pair(members[i], members[o], period[i].track_m, period[o].track_m,
@@ -140,16 +158,25 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
         s.neighbours_m.push_back(period[o].track_m[j]);
       });
 
+      for (const SharedLcdp& l : shared_lcdps)
+        if (l.from != k) s.agent.add_swarm_lcdp(l.lcdp);
+      for (const SharedDeclaration& d : shared_declarations)
+        if (d.from != k) s.agent.add_swarm_declaration(d.declarator);
       s.agent.absorb(s.samples.data(), n_steps);
       for (const vehicles::Lcdp& l : s.agent.new_lcdps()) {
         out.lcdps.push_back({mission_time_s(l.t_s, t_start_s, dt_s), l.p_m, l.flow_direction_rad, l.contact_leaf});
+        next_lcdps.push_back({k, l});
       }
       for (const vehicles::Declaration& d : s.agent.new_declarations()) {
         out.declarations.push_back({std::string(d.declarator), mission_time_s(d.t_s, t_start_s, dt_s), d.p_m, d.lcdps_used});
+        next_declarations.push_back({k, d.declarator});
       }
       s.agent.clear_events();
       out.end_t_s = mission_time_s(s.agent.time_s(), t_start_s, dt_s);
     }
+    // members is in vehicle-id order, so these are too (the relay's order).
+    std::swap(shared_lcdps, next_lcdps);
+    std::swap(shared_declarations, next_declarations);
   }
 
   for (std::size_t k = 0; k < slots.size(); ++k) {

@@ -47,6 +47,8 @@ SwarmRunScore score_group(std::uint32_t run, const std::string& name, const std:
     ++r.declarations;
     sum_m += *s->error_m;
     keep_min(r.best_error_m, s->error_m);
+    // The earliest declaration (the first in list order of equal times).
+    if (!r.first_from_home_s || *s->t_s < *r.first_from_home_s) r.first_error_m = s->error_m;
     keep_min(r.first_from_home_s, s->t_s);
     errors.emplace_back(*s->dx_m, *s->dy_m);
   }
@@ -110,7 +112,7 @@ std::vector<SwarmRunScore> score_swarm_runs(const std::vector<Score>& scores) {
 std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vector<SwarmRunScore>& runs,
                                                                   double success_radius_m, double min_separation_m) {
   struct Sums {
-    MeanAccumulator consensus_m, best_m, mean_m, first_s, first_t_d_s, closest_m;
+    MeanAccumulator consensus_m, best_m, mean_m, first_s, first_t_d_s, first_error_m, closest_m;
   };
   std::vector<std::pair<std::string, SwarmSummary>> out;
   std::vector<std::pair<std::string, Sums>> sums;
@@ -130,6 +132,8 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
     m.declarations += r.declarations;
     m.consensus_success += *r.consensus_error_m <= success_radius_m ? 1U : 0U;
     m.best_success += *r.best_error_m <= success_radius_m ? 1U : 0U;
+    m.first_success += *r.first_error_m <= success_radius_m ? 1U : 0U;
+    s.first_error_m.add(*r.first_error_m);
     s.consensus_m.add(*r.consensus_error_m);
     s.best_m.add(*r.best_error_m);
     s.mean_m.add(*r.mean_error_m);
@@ -143,6 +147,10 @@ std::vector<std::pair<std::string, SwarmSummary>> summarize_swarm(const std::vec
     m.best_success_rate = m.runs ? static_cast<double>(m.best_success) / m.runs : 0.0;
     m.consensus_success_rate_ci95 = wilson_interval(m.consensus_success, m.runs);
     m.best_success_rate_ci95 = wilson_interval(m.best_success, m.runs);
+    m.first_success_rate = m.runs ? static_cast<double>(m.first_success) / m.runs : 0.0;
+    m.first_success_rate_ci95 = wilson_interval(m.first_success, m.runs);
+    m.mean_first_error_m = s.first_error_m.mean();
+    m.mean_first_error_m_ci95 = s.first_error_m.interval();
     m.mean_consensus_error_m = s.consensus_m.mean();
     m.mean_consensus_error_m_ci95 = s.consensus_m.interval();
     m.mean_best_error_m = s.best_m.mean();

@@ -66,6 +66,7 @@ struct SwarmRunScore {
   // T_D of the swarm: first_from_home_s − near_source_t_s (absent if no
   // vehicle had come that close by then).
   std::optional<double> first_t_d_s;
+  std::optional<double> first_error_m;            // |declared − source| of the earliest declaration
   std::optional<double> best_error_m;             // smallest |declared − source|
   std::optional<double> mean_error_m;             // mean |declared − source|
   std::optional<Eigen::Vector2d> consensus_d_m;   // geometric median of (dx_m, dy_m)
@@ -87,7 +88,9 @@ struct SwarmSummary {
   double consensus_success_rate = 0.0;
   std::uint32_t best_success = 0;       // best error <= success_radius_m
   double best_success_rate = 0.0;
-  std::optional<double> mean_consensus_error_m, mean_best_error_m, mean_error_m;
+  std::uint32_t first_success = 0;      // the earliest declaration within success_radius_m
+  double first_success_rate = 0.0;
+  std::optional<double> mean_consensus_error_m, mean_best_error_m, mean_error_m, mean_first_error_m;
   std::optional<double> mean_first_from_home_s;  // over runs with a declaration
   std::optional<double> mean_first_t_d_s;        // over runs with a declaration and a T_D
   // Separation, over the runs with two vehicles sharing a world step:
@@ -98,6 +101,7 @@ struct SwarmSummary {
   double below_min_separation_rate = 0.0;       // of runs_with_closest_approach
   // 95 % intervals (confidence.h): Wilson for the rates, Student t for the means.
   std::optional<Interval> consensus_success_rate_ci95, best_success_rate_ci95, below_min_separation_rate_ci95;
+  std::optional<Interval> first_success_rate_ci95, mean_first_error_m_ci95;
   std::optional<Interval> mean_consensus_error_m_ci95, mean_best_error_m_ci95, mean_error_m_ci95;
   std::optional<Interval> mean_first_from_home_s_ci95, mean_first_t_d_s_ci95, mean_closest_approach_m_ci95;
 };

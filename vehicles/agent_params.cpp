@@ -102,10 +102,14 @@ void validate(const AgentParams& p) {
       {"avoidance.pass_distance_m", p.avoidance.pass_distance_m, 0.5, 100.0},
       {"avoidance.engage_distance_m", p.avoidance.engage_distance_m, 1.0, 200.0},
       {"avoidance.speed_mps", p.avoidance.speed_mps, 0.25, 2.0},
+      {"avoidance.horizon_s", p.avoidance.horizon_s, 0.0, 60.0},
+      {"avoidance.stand_on_distance_m", p.avoidance.stand_on_distance_m, 0.5, 50.0},
       {"siz_t.lcdp_count", double(p.siz_t.lcdp_count), 2.0, 100.0},
       {"siz_t.epsilon_m", p.siz_t.epsilon_m, 0.0, 100.0, true},
       {"siz_f.epsilon_m", p.siz_f.epsilon_m, 0.0, 100.0, true},
       {"siz_f.n_min", double(p.siz_f.n_min), 0.0, 1000.0},
+      {"cooperation.siz_f.epsilon_m", p.cooperation.siz_f.epsilon_m, 0.0, 100.0, true},
+      {"cooperation.siz_f.n_min", double(p.cooperation.siz_f.n_min), 0.0, 1000.0},
       {"flow_filter_time_constant_s", p.flow_filter_time_constant_s, 0.0, 10.0},
   };
   for (const Bounded& b : bounds) require(b);

@@ -6,6 +6,7 @@
 
 #include "vehicles/autopilot.h"
 #include "vehicles/avoidance.h"
+#include "vehicles/cooperation.h"
 #include "vehicles/find_plume.h"
 #include "vehicles/maintain_plume.h"
 #include "vehicles/reacquire_plume.h"
@@ -26,6 +27,7 @@ struct AgentParams {
   AvoidanceParams avoidance;  // above every other behavior; acts only with neighbours given
   SizTParams siz_t;
   SizFParams siz_f;
+  CooperationParams cooperation;  // swarms: the cooperative declarator and coordinated search
   // Advect the vehicle by the current, estimated as the latest filtered
   // measured flow (off in the paper profile: its 2 m/s flow equals top speed).
   bool advect_by_current = false;

@@ -24,6 +24,7 @@
 // radius): two vehicles closing head-on at 2 m/s each need about 12 m between
 // them to turn apart (vehicles/README.md, "Avoidance").
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 
 #include "vehicles/types.h"
@@ -36,7 +37,22 @@ struct AvoidanceParams {
   double pass_distance_m = 10.0;   // closest approach a neighbour may pass at, bounds [0.5, 100]
   double engage_distance_m = 20.0; // neighbours beyond this are ignored, bounds [1, 200]
   double speed_mps = 2.0;          // bounds [0.25, 2.0]
+  // Coordination (vehicles/README.md, "Swarm"); both off by default.
+  // A closing neighbour whose closest approach lies more than this far ahead
+  // is no threat yet; 0: any time ahead. Bounds [0, 60].
+  double horizon_s = 0.0;
+  // Right of way up-flow: of a pair more than kRightOfWayBandM apart along
+  // the up-flow direction, only the down-flow one gives way; the up-flow one
+  // (nearer the source, its trace the more valuable) stands on while the
+  // neighbour is farther than stand_on_distance_m, then both avoid.
+  bool yield_to_upflow = false;
+  double stand_on_distance_m = 8.0;  // bounds [0.5, 50]
 };
+
+// Up-flow offsets within this band count as side by side: both avoid (the
+// two vehicles measure slightly different flows, so near zero they could
+// both think themselves the up-flow one).
+inline constexpr double kRightOfWayBandM = 2.0;
 
 // One neighbour as avoidance sees it: its position and, when it could be
 // estimated, its velocity relative to the vehicle (w = v_q − v_p).
@@ -52,9 +68,11 @@ class Avoidance {
   const AvoidanceParams& params() const { return params_; }
   // The heading override, or nothing when no neighbour is a threat (or
   // avoidance is disabled). p_m is the vehicle's position at the neighbours'
-  // time, heading_rad its heading now.
+  // time, heading_rad its heading now; upflow_rad the up-flow direction it
+  // measures (NaN before its first sample: no right of way).
   std::optional<Command> step(const Eigen::Vector2d& p_m, double heading_rad,
-                              const NeighbourTrack* neighbours, int count) const;
+                              const NeighbourTrack* neighbours, int count,
+                              double upflow_rad = std::numeric_limits<double>::quiet_NaN()) const;
 
  private:
   AvoidanceParams params_;

@@ -24,6 +24,9 @@ class Declarator {
   virtual std::string_view name() const = 0;
   // The queue's up-flow order reflects the current flow direction when called.
   virtual std::optional<DeclaredPoint> evaluate(const LcdpQueue& queue) const = 0;
+  // true: evaluate() is given the swarm's queue (the vehicle's own LCDPs and
+  // those its neighbours published) instead of the vehicle's own.
+  virtual bool reads_swarm_lcdps() const { return false; }
 };
 
 }  // namespace plume::vehicles

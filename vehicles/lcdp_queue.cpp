@@ -6,7 +6,7 @@
 
 namespace plume::vehicles {
 
-LcdpQueue::LcdpQueue(std::size_t capacity) {
+LcdpQueue::LcdpQueue(std::size_t capacity, bool time_ordered) : time_ordered_(time_ordered) {
   by_time_.reserve(capacity);
   upflow_heap_.reserve(capacity);
   upflow_keys_m_.reserve(capacity);
@@ -20,7 +20,7 @@ void LcdpQueue::clear() {
 
 void LcdpQueue::push(const Lcdp& lcdp) {
   assert(lcdp.index == by_time_.size() && "LCDP indices must count 0, 1, 2, ...");
-  assert((by_time_.empty() || lcdp.t_s >= by_time_.back().t_s) && "LCDPs arrive in time order");
+  assert((!time_ordered_ || by_time_.empty() || lcdp.t_s >= by_time_.back().t_s) && "LCDPs arrive in time order");
   by_time_.push_back(lcdp);
   upflow_keys_m_.push_back(upflow_key_m(lcdp.p_m));
   upflow_heap_.push_back(lcdp.index);

@@ -21,16 +21,20 @@ class LcdpQueue {
  public:
   static constexpr std::size_t kDefaultCapacity = 4096;
 
-  explicit LcdpQueue(std::size_t capacity = kDefaultCapacity);
+  // time_ordered = false: a queue of LCDPs from several vehicles, kept in
+  // arrival order, which need not be time order (the swarm queue).
+  explicit LcdpQueue(std::size_t capacity = kDefaultCapacity, bool time_ordered = true);
 
   // Appends an LCDP (its index must be the next one: 0, 1, 2, ...). O(log n).
   void push(const Lcdp& lcdp);
+  // No room left without allocating (push() would grow the storage).
+  bool full() const { return by_time_.size() == by_time_.capacity(); }
   void clear();
 
   std::size_t size() const { return by_time_.size(); }
   bool empty() const { return by_time_.empty(); }
 
-  // Time order: i = 0 is the most recent LCDP.
+  // Arrival order: i = 0 is the most recent LCDP (in a time-ordered queue, the latest).
   const Lcdp& most_recent(std::size_t i) const;
   // Arrival (= time) order, oldest first.
   const std::vector<Lcdp>& by_time() const { return by_time_; }
@@ -51,6 +55,7 @@ class LcdpQueue {
   bool upflow_less(std::uint32_t a, std::uint32_t b) const;  // heap comparator on indices
   void reheapify();
 
+  bool time_ordered_ = true;
   std::vector<Lcdp> by_time_;
   std::vector<std::uint32_t> upflow_heap_;  // indices into by_time_
   std::vector<double> upflow_keys_m_;       // upflow_key_m() of each LCDP under the current flow

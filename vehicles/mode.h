@@ -28,9 +28,9 @@ inline constexpr ModeTransition kModeTransitions[] = {
     {Mode::kMaintainPlume, Mode::kReacquirePlume, "no detection for T_above + T_below; LCDP recorded"},
     {Mode::kReacquirePlume, Mode::kMaintainPlume, "detection during the cloverleaf"},
     {Mode::kReacquirePlume, Mode::kFindPlume, "N_re cloverleafs without a detection"},
-    {Mode::kFindPlume, Mode::kReturnHome, "T_max passed"},
-    {Mode::kMaintainPlume, Mode::kReturnHome, "every enabled declarator declared, or T_max passed"},
-    {Mode::kReacquirePlume, Mode::kReturnHome, "every enabled declarator declared, or T_max passed"},
+    {Mode::kFindPlume, Mode::kReturnHome, "T_max passed, or a cooperative declaration ended the search"},
+    {Mode::kMaintainPlume, Mode::kReturnHome, "every enabled declarator declared, a cooperative declaration ended the search, or T_max passed"},
+    {Mode::kReacquirePlume, Mode::kReturnHome, "every enabled declarator declared, a cooperative declaration ended the search, or T_max passed"},
     {Mode::kReturnHome, Mode::kDone, "arrived within the home radius"},
 };
 

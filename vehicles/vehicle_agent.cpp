@@ -4,10 +4,12 @@
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "vehicles/angles.h"
 #include "vehicles/siz_f.h"
 #include "vehicles/siz_t.h"
+#include "vehicles/swarm_siz_f.h"
 
 namespace plume::vehicles {
 
@@ -35,6 +37,10 @@ VehicleAgent::VehicleAgent(const AgentParams& params, const MissionContext& miss
   command_ = Command{state_.psi_rad, params_.find_plume.speed_mps};
   if (params_.siz_t.enabled) declarators_.push_back({std::make_unique<SizT>(params_.siz_t), false});
   if (params_.siz_f.enabled) declarators_.push_back({std::make_unique<SizF>(params_.siz_f), false});
+  if (params_.cooperation.siz_f.enabled) {
+    declarators_.push_back({std::make_unique<SwarmSizF>(params_.cooperation.siz_f), false});
+    reads_swarm_ = true;
+  }
   declarations_.reserve(16);
   new_lcdps_.reserve(64);
   new_declarations_.reserve(16);
@@ -43,6 +49,7 @@ VehicleAgent::VehicleAgent(const AgentParams& params, const MissionContext& miss
 
 void VehicleAgent::add_declarator(std::unique_ptr<Declarator> declarator) {
   assert(declarator);
+  reads_swarm_ = reads_swarm_ || declarator->reads_swarm_lcdps();
   declarators_.push_back({std::move(declarator), false});
 }
 
@@ -106,6 +113,20 @@ void VehicleAgent::set_neighbours(const Eigen::Vector2d* positions_m, int count)
   std::copy(positions_m, positions_m + neighbour_count_, neighbours_m_.begin());
 }
 
+void VehicleAgent::add_swarm_lcdp(const Lcdp& lcdp) {
+  if (!reads_swarm_ || swarm_queue_.full()) return;
+  Lcdp l = lcdp;
+  l.index = static_cast<std::uint32_t>(swarm_queue_.size());
+  swarm_queue_.push(l);
+}
+
+void VehicleAgent::add_swarm_declaration(std::string_view declarator) {
+  if (!params_.cooperation.declaration_ends_search) return;
+  for (const DeclaratorSlot& slot : declarators_) {
+    if (slot.declarator->reads_swarm_lcdps() && slot.declarator->name() == declarator) search_ended_by_swarm_ = true;
+  }
+}
+
 void VehicleAgent::plan_period(int n_steps, double dt_s, Pose* poses_out) {
   assert(n_steps >= 1 && n_steps <= kMaxStepsPerPeriod && dt_s > 0.0 && poses_out);
   // The lower layers decide first, so their state (sweep side, cloverleaf
@@ -158,7 +179,8 @@ void VehicleAgent::avoid_neighbours() {
       t.relative_velocity_mps = (t.p_m - previous_neighbours_m_[nearest]) / period_s - (p - previous_last_p_m_) / period_s;
       t.has_velocity = true;
     }
-    if (const auto c = avoidance_.step(p, state_.psi_rad, tracks_.data(), neighbour_count_)) {
+    const double upflow = have_flow_ ? upflow_rad() : std::numeric_limits<double>::quiet_NaN();
+    if (const auto c = avoidance_.step(p, state_.psi_rad, tracks_.data(), neighbour_count_, upflow)) {
       command_ = *c;
       avoiding_ = true;
     }
@@ -207,6 +229,7 @@ void VehicleAgent::record_lcdp() {
   const Lcdp l{last_detection_t_s_, last_detection_p_m_, last_detection_flow_rad_,
                static_cast<std::uint32_t>(queue_.size()), contact_leaf_};
   queue_.push(l);
+  add_swarm_lcdp(l);
   new_lcdps_.push_back(l);
 }
 
@@ -219,7 +242,7 @@ void VehicleAgent::after_samples() {
     } else {
       record_lcdp();  // Maintain-Plume hands over to Reacquire-Plume
       set_mode(Mode::kReacquirePlume);
-      cloverleaf_ = reacquire_plume_.start(queue_.most_recent(0), p, cloverleaf_side_);
+      cloverleaf_ = reacquire_plume_.start(queue_.most_recent(0), cloverleaf_reference_m(p), cloverleaf_side_);
     }
   }
   if (mode_ == Mode::kReacquirePlume) {
@@ -231,6 +254,7 @@ void VehicleAgent::after_samples() {
     }
   }
   if (is_tracing(mode_)) run_declarators();
+  if (is_tracing(mode_) && search_ended_by_swarm_) set_mode(Mode::kReturnHome);
   if (is_tracing(mode_) && t_s_ >= mission_.t_start_s + mission_.t_max_s) {
     set_mode(Mode::kReturnHome);
   }
@@ -239,14 +263,37 @@ void VehicleAgent::after_samples() {
   }
 }
 
+// The point the first leaf turns away from: the vehicle itself, or (coordinated)
+// the nearest neighbour of the last period within the avoidance engage distance,
+// so two vehicles at one LCDP fly their first leaves to opposite sides.
+Eigen::Vector2d VehicleAgent::cloverleaf_reference_m(const Eigen::Vector2d& p) const {
+  if (!params_.cooperation.cloverleaf_away_from_neighbours) return p;
+  const Eigen::Vector2d& c = queue_.most_recent(0).p_m;
+  double nearest_m = params_.avoidance.engage_distance_m;
+  Eigen::Vector2d reference = p;
+  for (int i = 0; i < previous_neighbour_count_; ++i) {
+    const double d_m = (previous_neighbours_m_[i] - c).norm();
+    if (d_m < nearest_m) {
+      nearest_m = d_m;
+      reference = previous_neighbours_m_[i];
+    }
+  }
+  return reference;
+}
+
 void VehicleAgent::run_declarators() {
-  if (declarators_.empty() || queue_.empty()) return;
+  if (declarators_.empty() || (queue_.empty() && swarm_queue_.empty())) return;
   // The up-flow order is recomputed from the flow measured now.
-  queue_.set_flow_direction(std::atan2(flow_mps_.y(), flow_mps_.x()));
+  const double flow_rad = std::atan2(flow_mps_.y(), flow_mps_.x());
+  queue_.set_flow_direction(flow_rad);
+  if (reads_swarm_) swarm_queue_.set_flow_direction(flow_rad);
   bool all_declared = true;
+  bool cooperative_declared = false;
   for (DeclaratorSlot& slot : declarators_) {
-    if (!slot.declared) {
-      if (const auto d = slot.declarator->evaluate(queue_)) {
+    const bool swarm = slot.declarator->reads_swarm_lcdps();
+    const LcdpQueue& q = swarm ? swarm_queue_ : queue_;
+    if (!slot.declared && !q.empty()) {
+      if (const auto d = slot.declarator->evaluate(q)) {
         slot.declared = true;  // each declarator declares once
         const Declaration decl{slot.declarator->name(), t_s_, d->p_m, d->lcdps_used};
         declarations_.push_back(decl);
@@ -254,9 +301,13 @@ void VehicleAgent::run_declarators() {
       }
     }
     all_declared = all_declared && slot.declared;
+    cooperative_declared = cooperative_declared || (swarm && slot.declared);
   }
-  // Declare-Source: every enabled declarator has declared -> return home.
-  if (all_declared) set_mode(Mode::kReturnHome);
+  // Declare-Source: every enabled declarator has declared (or, if the
+  // scenario says so, a cooperative one) -> return home.
+  if (all_declared || (cooperative_declared && params_.cooperation.declaration_ends_search)) {
+    set_mode(Mode::kReturnHome);
+  }
 }
 
 }  // namespace plume::vehicles

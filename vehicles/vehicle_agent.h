@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "vehicles/agent_params.h"
@@ -45,6 +46,18 @@ class VehicleAgent {
   // (poses[n−1] of its previous plan); none before period 0.
   void set_neighbours(const Eigen::Vector2d* positions_m, int count);
 
+  // Swarms, before absorb(): an LCDP a neighbour published (as the world
+  // forwarded it; its index is the neighbour's own) joins the swarm queue,
+  // which the cooperative declarators read. Protocol (the same on every
+  // deployment): before absorbing the samples of period k, every LCDP the
+  // other vehicles recorded while absorbing those of period k−1, by vehicle
+  // id, then index. Ignored once the swarm queue is full (no allocation).
+  void add_swarm_lcdp(const Lcdp& lcdp);
+  // ... and a declaration a neighbour published: if it is a cooperative one
+  // (a name of this vehicle's cooperative declarators) and
+  // cooperation.declaration_ends_search, the search ends at the next absorb().
+  void add_swarm_declaration(std::string_view declarator);
+
   // poses_out[j] = pose at time_s() + j*dt_s for j = 0..n_steps-1 (poses_out[0]
   // is the current pose); afterwards time_s() has advanced by n_steps*dt_s.
   // 1 <= n_steps <= kMaxStepsPerPeriod.
@@ -66,6 +79,8 @@ class VehicleAgent {
   const RemusState& state() const { return state_; }
   Pose pose() const;
   const LcdpQueue& lcdp_queue() const { return queue_; }
+  // Own and neighbours' LCDPs in arrival order (empty unless a declarator reads it).
+  const LcdpQueue& swarm_lcdp_queue() const { return swarm_queue_; }
   const std::vector<Declaration>& declarations() const { return declarations_; }
   const Command& last_command() const { return command_; }
   MaintainActivity maintain_activity() const { return activity_; }
@@ -90,6 +105,7 @@ class VehicleAgent {
   void run_declarators();
   void record_lcdp();
   void avoid_neighbours();
+  Eigen::Vector2d cloverleaf_reference_m(const Eigen::Vector2d& p) const;
 
   AgentParams params_;
   MissionContext mission_;
@@ -136,6 +152,9 @@ class VehicleAgent {
   bool avoiding_ = false;
 
   LcdpQueue queue_;
+  LcdpQueue swarm_queue_{LcdpQueue::kDefaultCapacity, false};
+  bool reads_swarm_ = false;            // a declarator reads the swarm queue (else it stays empty)
+  bool search_ended_by_swarm_ = false;  // a neighbour's cooperative declaration, not yet acted on
   std::vector<DeclaratorSlot> declarators_;
   std::vector<Declaration> declarations_;
   std::vector<Lcdp> new_lcdps_;

@@ -28,11 +28,12 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReacquirePlumeParams, speed_mps, leaf_length_
                                    alternate_sides, capture_radius_m, repetitions)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ReturnHomeParams, speed_mps, arrival_radius_m)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AvoidanceParams, enabled, min_separation_m, pass_distance_m, engage_distance_m,
-                                   speed_mps)
+                                   speed_mps, horizon_s, yield_to_upflow, stand_on_distance_m)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SizTParams, enabled, lcdp_count, epsilon_m)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SizFParams, enabled, epsilon_m, n_min)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CooperationParams, siz_f, declaration_ends_search, cloverleaf_away_from_neighbours)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AgentParams, dynamics, autopilot, find_plume, maintain_plume, reacquire_plume,
-                                   return_home, avoidance, siz_t, siz_f, advect_by_current,
+                                   return_home, avoidance, siz_t, siz_f, cooperation, advect_by_current,
                                    flow_filter_time_constant_s)
 
 // {"home_m": [x, y], "t_start_s": ..., "t_max_s": ..., "area_m": {"min_m": [x, y], "max_m": [x, y]}}

@@ -34,6 +34,7 @@ world::WorldServiceConfig world_config(const Scenario& scenario, std::uint32_t r
   for (const auto& v : scenario.vehicles) {
     wc.vehicle_depth_m[v.id] = v.depth_m;
     wc.vehicle_ids.push_back(v.id);
+    wc.vehicle_declarators[v.id] = declarator_names(v);
   }
   wc.expected_observers = 1;  // the run recorder
   wc.snapshot_period_s = 1.0; // PlumeSnapshot at 1 Hz for viewers

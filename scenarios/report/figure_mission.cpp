@@ -115,12 +115,16 @@ std::string mission_figure_svg(const Mission& m, const MissionPanel& panel) {
              Paint().with_stroke("#555", 1.0).with_dash("5 4").with_class("success-ring"));
 
   std::set<std::string> declarators;
-  for (const MissionVehicle& v : m.vehicles) {
-    draw_trajectory(svg, axes, v.trace, panel.until_t_s);
-    for (const LcdpRecord& l : v.lcdps) {
+  // In a swarm each vehicle's LCDPs are ringed in its colour: the LCDPs the
+  // swarm shares, and whose they are.
+  const bool swarm = m.vehicles.size() > 1;
+  for (const MissionVehicle& v : m.vehicles) draw_trajectory(svg, axes, v.trace, panel.until_t_s);
+  for (std::size_t k = 0; k < m.vehicles.size(); ++k) {
+    const std::string ring = swarm ? vehicle_colour(k) : kLcdpColour;
+    for (const LcdpRecord& l : m.vehicles[k].lcdps) {
       if (l.t_s > panel.until_t_s) continue;
       const Px p = axes.at(l.p_m.x(), l.p_m.y());
-      svg.circle(p.x, p.y, 3.0, Paint().with_fill("#fff").with_stroke(kLcdpColour, 1.2).with_class("lcdp"));
+      svg.circle(p.x, p.y, 3.0, Paint().with_fill("#fff").with_stroke(ring, swarm ? 1.6 : 1.2).with_class("lcdp"));
     }
   }
   // The source under the declarations, which are often within a metre of it.
@@ -155,8 +159,15 @@ std::string mission_figure_svg(const Mission& m, const MissionPanel& panel) {
                       MarkerShape::kCircle});
   }
   legend.push_back({LegendEntry::Kind::kMarker, "Home", Paint().with_fill(kHomeColour), MarkerShape::kSquare});
-  legend.push_back({LegendEntry::Kind::kMarker, "LCDP", Paint().with_fill("#fff").with_stroke(kLcdpColour, 1.2),
-                    MarkerShape::kCircle});
+  if (swarm) {
+    for (std::size_t k = 0; k < m.vehicles.size(); ++k) {
+      legend.push_back({LegendEntry::Kind::kMarker, "LCDP of " + m.vehicles[k].id,
+                        Paint().with_fill("#fff").with_stroke(vehicle_colour(k), 1.6), MarkerShape::kCircle});
+    }
+  } else {
+    legend.push_back({LegendEntry::Kind::kMarker, "LCDP", Paint().with_fill("#fff").with_stroke(kLcdpColour, 1.2),
+                      MarkerShape::kCircle});
+  }
   for (const std::string& d : declarators) {
     legend.push_back({LegendEntry::Kind::kMarker, declarator_display_name(d) + " declaration",
                       Paint().with_fill(declarator_colour(d)).with_stroke("#000", 1.0), declarator_marker(d)});

@@ -3,7 +3,8 @@
 // plume at one moment (filaments shaded by concentration, the flow at the
 // grid nodes), each vehicle's trajectory up to that moment coloured by its
 // behavior mode, home, the LCDPs recorded so far, the SIZ_T / SIZ_F (and any
-// other declarator's) declarations made so far, and the true source with the
+// other declarator's, the cooperative one of a swarm) declarations made so far, each
+// vehicle's LCDPs ringed in its colour in a swarm, and the true source with the
 // success radius around it.
 
 #include <string>

@@ -40,6 +40,7 @@ constexpr std::size_t kCycle = sizeof kDeclaratorColours / sizeof kDeclaratorCol
 std::size_t declarator_slot(std::string_view name) {
   if (name == "siz_t") return 0;
   if (name == "siz_f") return 1;
+  if (name == "swarm_siz_f") return 3;  // the cooperative declarator: its own, fixed entry
   // std::hash of a string is not specified across libraries; a fixed sum is.
   std::size_t h = 0;
   for (const char c : name) h = h * 31 + static_cast<unsigned char>(c);
@@ -57,9 +58,17 @@ MarkerShape declarator_marker(std::string_view declarator) {
 }
 
 std::string declarator_display_name(std::string_view declarator) {
+  if (declarator == "swarm_siz_f") return "Cooperative SIZ_F";
   std::string s(declarator);
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
+}
+
+std::string vehicle_colour(std::size_t index) {
+  // Okabe–Ito without its yellow (the source) and black (home).
+  constexpr const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                      "#E69F00", "#56B4E9", "#882255", "#444444"};
+  return kColours[index % (sizeof kColours / sizeof kColours[0])];
 }
 
 }  // namespace plume::scenarios::report

@@ -3,6 +3,7 @@
 // its legend agree. Colours are from the Okabe–Ito set, which stays readable
 // for colour-blind readers and in greyscale print.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -20,8 +21,12 @@ inline constexpr std::uint8_t kModeCount = 5;
 // entry of a fixed cycle (stable for a given name).
 std::string declarator_colour(std::string_view declarator);
 MarkerShape declarator_marker(std::string_view declarator);
-// "SIZ_T" for "siz_t".
+// "SIZ_T" for "siz_t"; "Cooperative SIZ_F" for the swarm's "swarm_siz_f".
 std::string declarator_display_name(std::string_view declarator);
+
+// A swarm's vehicles, by their index in the scenario: the ring of their
+// LCDPs, so the figure shows whose LCDPs the swarm shares. Cycles past eight.
+std::string vehicle_colour(std::size_t index);
 
 // Outcome colours (success, spurious, over time, lost).
 inline constexpr const char* kSuccessColour = "#009E73";

@@ -55,7 +55,10 @@ ProcessRunOptions options_for(const std::string& path, std::uint32_t offset) {
   return o;
 }
 
-void expect_equal_runs(const std::string& path, std::uint32_t offset, std::size_t min_trace_points = 1000) {
+// cooperative: the vehicles shared LCDPs and one declared cooperatively, so
+// the equality covers what the world relays between them.
+void expect_equal_runs(const std::string& path, std::uint32_t offset, std::size_t min_trace_points = 1000,
+                       bool cooperative = false) {
   const Scenario s = load_scenario_file(path);
   RunOptions ro;
   ro.record_trace = true;
@@ -70,6 +73,15 @@ void expect_equal_runs(const std::string& path, std::uint32_t offset, std::size_
       // With company the closest approach is measured (and compared below).
       EXPECT_EQ(local.vehicles[v].closest_neighbour_m.has_value(), s.vehicles.size() > 1);
     }
+    if (cooperative) {
+      std::size_t lcdps = 0, cooperative_declarations = 0;
+      for (const auto& v : local.vehicles) {
+        lcdps += v.lcdps.size();
+        for (const auto& d : v.declarations) cooperative_declarations += d.declarator == "swarm_siz_f";
+      }
+      EXPECT_GT(lcdps, 2u);
+      EXPECT_GT(cooperative_declarations, 0u);
+    }
     SCOPED_TRACE("run " + std::to_string(i));
     testing::expect_same_run(local, across);
     // ...and so the scored lines, which is what runs.jsonl holds.
@@ -81,11 +93,14 @@ TEST(ProcessRun, OneVehicleAcrossProcessesEqualsInProcessBus) {
   expect_equal_runs(write_scenario("proc1", nlohmann::json::array({{{"id", "auv1"}}}), 150.0), 51);
 }
 
+// The three share LCDPs and declarations through the world (a cooperative
+// SIZ_F that needs only two LCDPs, whose declaration ends every search).
 TEST(ProcessRun, ThreeVehiclesAcrossProcessesEqualInProcessBus) {
-  const auto vehicles = nlohmann::json::array({{{"id", "auv1"}, {"home_m", {80.0, -30.0}}},
-                                              {{"id", "auv2"}, {"home_m", {80.0, 30.0}}},
-                                              {{"id", "auv3"}, {"home_m", {95.0, 0.0}}}});
-  expect_equal_runs(write_scenario("proc3", vehicles, 150.0), 52);
+  const nlohmann::json cooperation = {{"siz_f", {{"enabled", true}, {"n_min", 1}}}, {"declaration_ends_search", true}};
+  const auto vehicles = nlohmann::json::array({{{"id", "auv1"}, {"home_m", {80.0, -30.0}}, {"cooperation", cooperation}},
+                                              {{"id", "auv2"}, {"home_m", {80.0, 30.0}}, {"cooperation", cooperation}},
+                                              {{"id", "auv3"}, {"home_m", {95.0, 0.0}}, {"cooperation", cooperation}}});
+  expect_equal_runs(write_scenario("proc3", vehicles, 150.0), 52, 1000, true);
 }
 
 // Fast DDS keeps at most 10 instances of a keyed topic by default: an

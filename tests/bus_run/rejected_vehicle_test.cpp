@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "components/inprocess_bus.h"
@@ -23,7 +24,10 @@ namespace msg = plume_msgs::msg;
 namespace topics = components::topics;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum class Lie { kNanPose, kFarPose, kEmptyPoses, kThousandPoses, kFuturePeriod, kNanDeclaration, kUnknownDeclarator };
+enum class Lie {
+  kNanPose, kFarPose, kEmptyPoses, kThousandPoses, kFuturePeriod, kNanDeclaration, kUnknownDeclarator,
+  kUncountedLcdps, kLcdpIndexGap, kNanLcdp
+};
 
 // A vehicle that holds still at home and answers every reading, lying once at period 3.
 class LyingVehicle final : public components::Component {
@@ -33,6 +37,7 @@ class LyingVehicle final : public components::Component {
         announce_out_(bus.advertise(topics::kVehicleAnnounce)),
         state_out_(bus.advertise(topics::kVehicleState)),
         declaration_out_(bus.advertise(topics::kSourceDeclaration)),
+        lcdp_out_(bus.advertise(topics::kLcdpEvent)),
         info_in_(bus.subscribe(topics::kRunInfo, [this](const msg::RunInfo& i) { info_ = i; })),
         reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) { on_reading(r); })) {
     msg::VehicleAnnounce a;
@@ -80,6 +85,18 @@ class LyingVehicle final : public components::Component {
           declaration_out_.publish(d);
           break;
         }
+        case Lie::kUncountedLcdps: s.lcdps_published(5); break;  // claims five LCDPs it never sends
+        case Lie::kLcdpIndexGap:
+        case Lie::kNanLcdp: {
+          msg::LcdpEvent e;
+          e.vehicle_id(id_);
+          e.index(lie_ == Lie::kLcdpIndexGap ? 3 : 0);
+          e.t_s(s.t_s());
+          e.x_m(lie_ == Lie::kNanLcdp ? kNaN : 30.0);
+          lcdp_out_.publish(e);
+          s.lcdps_published(1);
+          break;
+        }
       }
     }
     state_out_.publish(s);
@@ -91,6 +108,7 @@ class LyingVehicle final : public components::Component {
   components::Publisher<msg::VehicleAnnounce> announce_out_;
   components::Publisher<msg::VehicleState> state_out_;
   components::Publisher<msg::SourceDeclaration> declaration_out_;
+  components::Publisher<msg::LcdpEvent> lcdp_out_;
   components::Subscriber<msg::RunInfo> info_in_;
   components::Subscriber<msg::SensorReading> reading_in_;
 };
@@ -143,7 +161,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"ThousandPoses", Lie::kThousandPoses, "VehicleState.poses has 1000 poses", true},
                       Case{"FuturePeriod", Lie::kFuturePeriod, "VehicleState.period = 4000000000", true},
                       Case{"NanDeclaration", Lie::kNanDeclaration, "SourceDeclaration.x_m = nan", false},
-                      Case{"UnknownDeclarator", Lie::kUnknownDeclarator, "siz_q", false}),
+                      Case{"UnknownDeclarator", Lie::kUnknownDeclarator, "siz_q", false},
+                      Case{"UncountedLcdps", Lie::kUncountedLcdps, "counted 5 LcdpEvents", true},
+                      Case{"LcdpIndexGap", Lie::kLcdpIndexGap, "LcdpEvent.index = 3: expected 0", true},
+                      Case{"NanLcdp", Lie::kNanLcdp, "LcdpEvent.x_m = nan", true}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace
@@ -151,6 +172,61 @@ INSTANTIATE_TEST_SUITE_P(
 
 namespace plume::scenarios {
 namespace {
+
+// A participant that speaks for auv2 without being it: its LCDPs (one per
+// period, at the source) are refused by the world, reach no vehicle's swarm
+// queue, and the swarm's run is the undisturbed one.
+class LcdpForger final : public components::Component {
+ public:
+  explicit LcdpForger(components::Bus& bus)
+      : lcdp_out_(bus.advertise(topics::kLcdpEvent)),
+        reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r) {
+          if (r.vehicle_id() != "auv1") return;
+          msg::LcdpEvent e;
+          e.vehicle_id("auv2");
+          e.index(sent_++);
+          e.t_s(r.t_s());
+          e.x_m(20.0);
+          lcdp_out_.publish(e);
+        })) {}
+  void step(Clock::time_point) override {}
+  bool finished() const override { return false; }
+  std::uint32_t sent() const { return sent_; }
+
+ private:
+  std::uint32_t sent_ = 0;
+  components::Publisher<msg::LcdpEvent> lcdp_out_;
+  components::Subscriber<msg::SensorReading> reading_in_;
+};
+
+TEST(ForgedLcdps, NeverReachTheSwarm) {
+  Scenario s = load_scenario_file(std::string(PLUME_SOURCE_DIR) + "/scenarios/swarm3.json");
+  s.mission.t_max_s = 120.0;
+  s.mission.spin_up_s = 20.0;
+  const RunResult undisturbed = run_single_inprocess(s, 0, run_seed_for(s, 0), RunOptions{});
+  components::InProcessBus bus;
+  world::WorldService world(bus.participant("world"), world_config(s, 0, run_seed_for(s, 0)));
+  RunRecorder recorder(bus.participant("scorer"), recorder_config(s, 0, run_seed_for(s, 0)));
+  LcdpForger forger(bus.participant("forger"));
+  std::vector<std::unique_ptr<vehicles::VehicleComponent>> fleet;
+  std::vector<components::Component*> all{&world, &recorder, &forger};
+  for (const VehicleSpec& v : s.vehicles) {
+    fleet.push_back(std::make_unique<vehicles::VehicleComponent>(bus.participant("vehicle/" + v.id),
+                                                                 vehicle_config(s, 0, v)));
+    all.push_back(fleet.back().get());
+  }
+  ASSERT_TRUE(components::spin_until_finished(bus, all, {&world, &recorder},
+                                              components::Component::Clock::now() + std::chrono::seconds(120)));
+  EXPECT_GT(forger.sent(), 100u);
+  EXPECT_GT(world.refused_samples(), 100u);
+  EXPECT_EQ(recorder.result(), undisturbed);
+  std::size_t shared = 0;
+  for (const auto& v : fleet) {
+    for (const auto& l : v->agent()->swarm_lcdp_queue().by_time()) EXPECT_NE(l.p_m.x(), 20.0);
+    shared += v->agent()->swarm_lcdp_queue().size();
+  }
+  EXPECT_GT(shared, 0u);  // the real ones were shared
+}
 
 // Announces of ids the scenario does not have — nine rogue ones, or
 // "world/plume" (the plume's own seed label) — never take a seat: the run,

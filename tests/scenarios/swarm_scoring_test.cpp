@@ -212,6 +212,11 @@ TEST(SwarmScoring, FirstDeclarationOnBothClocksOfThePerVehicleRows) {
   EXPECT_DOUBLE_EQ(*r[0].first_from_home_s, 250.0);
   EXPECT_DOUBLE_EQ(*r[0].near_source_t_s, 90.0);
   EXPECT_DOUBLE_EQ(*r[0].first_t_d_s, 160.0);
+  EXPECT_DOUBLE_EQ(*r[0].first_error_m, 2.0);  // b's, the earliest, not a's better one
+  const SwarmSummary first = summarize_swarm(r, 10.0)[0].second;
+  EXPECT_EQ(first.first_success, 1u);
+  EXPECT_DOUBLE_EQ(*first.mean_first_error_m, 2.0);
+  EXPECT_EQ(summarize_swarm(r, 1.5)[0].second.first_success, 0u);  // 2 m is beyond a 1.5 m radius
   // Nobody near by the first declaration: no T_D, the time from home stays.
   for (Score& x : s) x.near_source_t_s = 400.0;
   const SwarmRunScore late = score_swarm_runs(s)[0];

@@ -46,6 +46,40 @@ TEST(Avoidance, StaysQuietWithoutAThreat) {
   EXPECT_FALSE(Avoidance(off).step(o, 0.0, &on_top, 1));
 }
 
+// Coordination: a threat whose closest approach lies beyond the horizon waits.
+TEST(Avoidance, AHorizonIgnoresAClosestApproachFartherAhead) {
+  AvoidanceParams p;
+  const NeighbourTrack head_on = track({18.0, 1.0}, {-4.0, 0.0});  // closest approach in 4.5 s
+  EXPECT_TRUE(Avoidance(p).step(Eigen::Vector2d::Zero(), 0.0, &head_on, 1));
+  p.horizon_s = 4.0;
+  EXPECT_FALSE(Avoidance(p).step(Eigen::Vector2d::Zero(), 0.0, &head_on, 1));
+  p.horizon_s = 5.0;
+  EXPECT_TRUE(Avoidance(p).step(Eigen::Vector2d::Zero(), 0.0, &head_on, 1));
+}
+
+// Coordination: of a pair along the flow only the down-flow vehicle gives way,
+// until they are nearer than the stand-on distance.
+TEST(Avoidance, RightOfWayUpFlowOnlyTheDownFlowVehicleGivesWay) {
+  AvoidanceParams p;
+  p.yield_to_upflow = true;
+  const Avoidance a(p);
+  const double upflow = kPi;  // flow +x: up-flow is -x
+  // We are up-flow (at 0); the neighbour 12 m down-flow closes on us.
+  const NeighbourTrack behind = track({12.0, 1.0}, {-3.0, 0.0});
+  EXPECT_FALSE(a.step(Eigen::Vector2d::Zero(), kPi, &behind, 1, upflow));
+  // Seen from the neighbour: we are up-flow of it, closing: it gives way.
+  const NeighbourTrack ahead = track({-12.0, -1.0}, {3.0, 0.0});
+  EXPECT_TRUE(a.step(Eigen::Vector2d::Zero(), kPi, &ahead, 1, upflow));
+  // Nearer than the stand-on distance (8 m): both avoid.
+  const NeighbourTrack near_behind = track({7.0, 1.0}, {-3.0, 0.0});
+  EXPECT_TRUE(a.step(Eigen::Vector2d::Zero(), kPi, &near_behind, 1, upflow));
+  // Side by side (within the 2 m band along the flow): both avoid.
+  const NeighbourTrack beside = track({1.0, 12.0}, {0.0, -3.0});
+  EXPECT_TRUE(a.step(Eigen::Vector2d::Zero(), kPi, &beside, 1, upflow));
+  // Without a flow estimate there is no right of way.
+  EXPECT_TRUE(a.step(Eigen::Vector2d::Zero(), kPi, &behind, 1));
+}
+
 TEST(Avoidance, InsideTheMinimumSeparationHeadsStraightAway) {
   const Avoidance a(AvoidanceParams{});
   const NeighbourTrack q = parked({3.0, 4.0});

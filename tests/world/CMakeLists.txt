@@ -17,3 +17,8 @@ gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 30)
 add_executable(sample_checks_tests sample_checks_test.cpp)
 target_link_libraries(sample_checks_tests PRIVATE plume_sample_checks GTest::gtest_main plume_warnings)
 gtest_discover_tests(sample_checks_tests DISCOVERY_TIMEOUT 30)
+
+# The world's relay of what vehicles share (world/service/swarm_relay.h).
+add_executable(swarm_relay_tests swarm_relay_test.cpp)
+target_link_libraries(swarm_relay_tests PRIVATE plume_world_service GTest::gtest_main plume_warnings)
+gtest_discover_tests(swarm_relay_tests DISCOVERY_TIMEOUT 30)

@@ -191,6 +191,28 @@ TEST(SampleChecks, LcdpAnnounceReadingStatusAndRunInfo) {
   r.samples()[0].t_s(60.0);
   r.samples()[0].concentration(-1.0);
   EXPECT_EQ(reason(check_sensor_reading(r, l)), "SensorReading.samples[0].concentration = -1: expected >= 0");
+  // What the world relays: the other vehicles' valid events only.
+  r.samples()[0].concentration(0.0);
+  e.vehicle_id("auv2");
+  r.swarm_lcdps().push_back(e);
+  msg::SourceDeclaration d;
+  d.vehicle_id("auv2");
+  d.declarator("siz_f");
+  d.t_s(100.0);
+  d.x_m(21.0);
+  r.swarm_declarations().push_back(d);
+  EXPECT_EQ(reason(check_sensor_reading(r, l)), "(accepted)");
+  r.swarm_declarations()[0].declarator("siz_t");  // auv2 runs siz_f only
+  EXPECT_EQ(reason(check_sensor_reading(r, l)),
+            "SensorReading.swarm_declarations[0]: SourceDeclaration.declarator = 'siz_t': vehicle auv2 runs siz_f");
+  r.swarm_declarations().clear();
+  r.swarm_lcdps()[0].x_m(std::nan(""));
+  EXPECT_EQ(reason(check_sensor_reading(r, l)), "SensorReading.swarm_lcdps[0]: LcdpEvent.x_m = nan: expected a finite number");
+  r.swarm_lcdps()[0] = e;
+  r.swarm_lcdps()[0].vehicle_id("auv1");
+  EXPECT_EQ(reason(check_sensor_reading(r, l)),
+            "SensorReading.swarm_lcdps[0].vehicle_id = 'auv1': the reading's own vehicle");
+  r.swarm_lcdps().clear();
 
   msg::RunStatus st;
   st.run_id("paper_table1/3");

@@ -105,6 +105,16 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
     case components::LockstepFollower::Action::kCompute:
       break;
   }
+  // Round k carries what the other vehicles published in round k-1 (the
+  // world waited for it): it joins the swarm queue before this round's samples.
+  for (const auto& e : reading.swarm_lcdps()) {
+    if (e.vehicle_id() == config_.id.c_str()) continue;
+    agent_->add_swarm_lcdp({e.t_s(), Eigen::Vector2d(e.x_m(), e.y_m()), e.flow_direction_rad(), e.index(),
+                            e.contact_leaf()});
+  }
+  for (const auto& d : reading.swarm_declarations()) {
+    if (d.vehicle_id() != config_.id.c_str()) agent_->add_swarm_declaration(d.declarator().to_string());
+  }
   // Round k carries the samples of period k-1, taken at the poses we sent.
   const auto& in = reading.samples();
   if (!in.empty()) {
@@ -122,6 +132,8 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
   answer_.speed_mps(agent_->state().u_mps);
   answer_.mode(static_cast<std::uint8_t>(agent_->mode()));
   answer_.mission_complete(agent_->mission_complete());
+  answer_.lcdps_published(lcdps_published_);
+  answer_.declarations_published(declarations_published_);
   // The other vehicles' last poses of the period just sampled, by id.
   const auto& others = reading.neighbours();
   neighbours_.clear();
@@ -147,8 +159,8 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
 bool VehicleComponent::outputs_matched() {
   if (!outputs_matched_) {
     outputs_matched_ = state_out_.matched_readers() >= 1 + expected_observers_ &&
-                       lcdp_out_.matched_readers() >= expected_observers_ &&
-                       declaration_out_.matched_readers() >= expected_observers_;
+                       lcdp_out_.matched_readers() >= 1 + expected_observers_ &&
+                       declaration_out_.matched_readers() >= 1 + expected_observers_;
   }
   return outputs_matched_;
 }
@@ -164,6 +176,7 @@ void VehicleComponent::publish_events() {
     e.flow_direction_rad(l.flow_direction_rad);
     e.contact_leaf(l.contact_leaf);
     lcdp_out_.publish(e);
+    ++lcdps_published_;
   }
   for (const Declaration& d : agent_->new_declarations()) {
     msg::SourceDeclaration s;
@@ -174,6 +187,7 @@ void VehicleComponent::publish_events() {
     s.y_m(d.p_m.y());
     s.lcdps_used(d.lcdps_used);
     declaration_out_.publish(s);
+    ++declarations_published_;
   }
   agent_->clear_events();
 }

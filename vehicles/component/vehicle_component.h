@@ -41,14 +41,16 @@ struct VehicleComponentConfig {
 //   in   plume/run_info          RunInfo            latched   the run it joins (run_id), dt, control
 //                                                              period, mission window, area, observers
 //   in   plume/sensor_reading    SensorReading      reliable  its own (vehicle_id): samples of the last
-//                                                              period, neighbours
+//                                                              period, neighbours, their LCDPs and
+//                                                              declarations (into the swarm queue)
 //   in   plume/run_status        RunStatus          latched   leaves when the run has ended
 //   out  plume/vehicle_announce  VehicleAnnounce    latched   once, at construction (KIND_NATIVE, home)
 //   out  plume/vehicle_state     VehicleState       reliable  each period: its poses, mode (MODE_*),
-//                                                              mission_complete; once the world and every
+//                                                              mission_complete, LCDPs and declarations
+//                                                              published so far; once the world and every
 //                                                              observer have matched it
-//   out  plume/lcdp_event        LcdpEvent          reliable  each LCDP recorded
-//   out  plume/source_declaration SourceDeclaration reliable  each declaration
+//   out  plume/lcdp_event        LcdpEvent          reliable  each LCDP recorded (the world forwards it)
+//   out  plume/source_declaration SourceDeclaration reliable  each declaration (likewise)
 //
 // Parameters: VehicleComponentConfig above; `plume vehicle --id` takes them
 // from the scenario's vehicle of that id.
@@ -84,6 +86,8 @@ class VehicleComponent final : public components::Component {
   std::vector<Sample> samples_;
   std::vector<Eigen::Vector2d> neighbours_;
   plume_msgs::msg::VehicleState answer_;
+  std::uint32_t lcdps_published_ = 0;         // VehicleState.lcdps_published
+  std::uint32_t declarations_published_ = 0;  // VehicleState.declarations_published
 
   components::Publisher<plume_msgs::msg::VehicleAnnounce> announce_out_;
   components::Publisher<plume_msgs::msg::VehicleState> state_out_;

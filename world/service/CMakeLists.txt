@@ -1,5 +1,5 @@
 # The world service component: the plume world on a bus, lock-step master.
-add_library(plume_world_service STATIC world_service.cpp)
+add_library(plume_world_service STATIC world_service.cpp swarm_relay.cpp)
 target_link_libraries(plume_world_service PUBLIC plume_world_core plume_components plume_sample_checks PRIVATE plume_warnings)
 
 # Checks on received samples (sample_checks.h): pure, over the wire types

@@ -255,6 +255,21 @@ Reason check_sensor_reading(const msg::SensorReading& r, const SampleLimits& l) 
     const auto& n = r.neighbours()[j];
     PLUME_CHECK(in_area(T, indexed("neighbours", j, "x_m"), n.x_m(), indexed("neighbours", j, "y_m"), n.y_m(), l));
   }
+  // What the world relays from the other vehicles: each a valid event of its
+  // own (the checks the world made when it arrived), never the reader's own.
+  const std::string own = r.vehicle_id().to_string();
+  for (std::size_t j = 0; j < r.swarm_lcdps().size(); ++j) {
+    const auto& e = r.swarm_lcdps()[j];
+    const std::string where = field(T, "swarm_lcdps[" + std::to_string(j) + "]");
+    if (e.vehicle_id() == own) return where + ".vehicle_id = '" + own + "': the reading's own vehicle";
+    if (Reason why = check_lcdp_event(e, l)) return where + ": " + *why;
+  }
+  for (std::size_t j = 0; j < r.swarm_declarations().size(); ++j) {
+    const auto& d = r.swarm_declarations()[j];
+    const std::string where = field(T, "swarm_declarations[" + std::to_string(j) + "]");
+    if (d.vehicle_id() == own) return where + ".vehicle_id = '" + own + "': the reading's own vehicle";
+    if (Reason why = check_source_declaration(d, l)) return where + ": " + *why;
+  }
   return std::nullopt;
 }
 

@@ -38,7 +38,13 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
         on_announce(a, o);
       })),
       state_in_(bus.subscribe(topics::kVehicleState, [this](const msg::VehicleState& s,
-                                                             const components::SampleOrigin& o) { on_state(s, o); })) {
+                                                             const components::SampleOrigin& o) { on_state(s, o); })),
+      lcdp_in_(bus.subscribe(topics::kLcdpEvent, [this](const msg::LcdpEvent& e,
+                                                         const components::SampleOrigin& o) { on_lcdp(e, o); })),
+      declaration_in_(bus.subscribe(topics::kSourceDeclaration,
+                                    [this](const msg::SourceDeclaration& d, const components::SampleOrigin& o) {
+                                      on_declaration(d, o);
+                                    })) {
   msg::RunInfo info;
   info.run_id(config_.run_id);
   info.scenario_name(config_.scenario_name);
@@ -55,7 +61,10 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
   info.expected_vehicles(static_cast<std::uint32_t>(config_.expected_vehicles));
   info.expected_observers(static_cast<std::uint32_t>(config_.expected_observers));
   std::vector<KnownVehicle> known;
-  for (const auto& id : config_.vehicle_ids) known.push_back({id, {}});
+  for (const auto& id : config_.vehicle_ids) {
+    const auto names = config_.vehicle_declarators.find(id);
+    known.push_back({id, names == config_.vehicle_declarators.end() ? std::vector<std::string>{} : names->second});
+  }
   limits_ = sample_limits(info, std::move(known));
   info_out_.publish(info);
   publish_status("waiting for vehicles");
@@ -112,6 +121,12 @@ void WorldService::on_state(const msg::VehicleState& s, const components::Sample
     return;
   }
   const bool current = master_.on_answer(id, s.period());
+  if (current) {
+    if (Reason why = relay_.on_counts(id, s.lcdps_published(), s.declarations_published())) {
+      reject(id, *why);
+      return;
+    }
+  }
   auto& slot = it->second;
   if (config_.realtime_speed > 0.0) {
     // Paced: take the newest answer whatever its period.
@@ -125,11 +140,72 @@ void WorldService::on_state(const msg::VehicleState& s, const components::Sample
   if (s.mission_complete() || s.poses().empty()) slot.complete = true;
 }
 
+template <class Event, class Check>
+bool WorldService::admit_event(const Event& e, const components::SampleOrigin& origin, const char* what,
+                               Check&& check) {
+  if (phase_ != phases::PHASE_RUNNING) return false;
+  const std::string id = e.vehicle_id().to_string();
+  if (!senders_.admits(id, origin, what)) return false;
+  if (vehicles_.find(id) == vehicles_.end() || !master_.has_participant(id)) return false;
+  if (Reason why = config_.vehicle_ids.empty() ? std::nullopt : check(e, limits_)) {
+    reject(id, *why);
+    return false;
+  }
+  return true;
+}
+
+void WorldService::on_lcdp(const msg::LcdpEvent& e, const components::SampleOrigin& origin) {
+  if (!admit_event(e, origin, "LcdpEvent", check_lcdp_event)) return;
+  const std::string id = e.vehicle_id().to_string();
+  if (Reason why = relay_.on_lcdp(id, e)) reject(id, *why);
+}
+
+void WorldService::on_declaration(const msg::SourceDeclaration& d, const components::SampleOrigin& origin) {
+  if (!admit_event(d, origin, "SourceDeclaration", check_source_declaration)) return;
+  relay_.on_declaration(d.vehicle_id().to_string(), d);
+}
+
+// Lock-step: round k closes only once every event the answers count has
+// arrived; a vehicle whose counted events do not come within the answer
+// timeout is rejected (it claimed what it never sent).
+bool WorldService::relay_complete(Clock::time_point now) {
+  bool complete = true;
+  for (const auto& id : master_.live()) complete = complete && relay_.complete(id);
+  if (complete) {
+    relay_wait_since_.reset();
+    return true;
+  }
+  if (!relay_wait_since_) relay_wait_since_ = now;
+  if (now - *relay_wait_since_ <= config_.lockstep.answer_timeout) return false;
+  for (const auto& id : std::vector<std::string>(master_.live())) {
+    if (!relay_.complete(id)) reject(id, relay_.missing(id) + " within the answer timeout");
+  }
+  relay_wait_since_.reset();
+  return true;
+}
+
+// What the vehicles published in the round just closed goes to every other
+// vehicle with the next reading (SensorReading.swarm_lcdps, swarm_declarations).
+void WorldService::relay_events() {
+  relay_.forward(relay_lcdps_, relay_declarations_);
+  for (auto& [id, slot] : vehicles_) {
+    auto& lcdps = slot.reading.swarm_lcdps();
+    auto& declarations = slot.reading.swarm_declarations();
+    lcdps.clear();
+    declarations.clear();
+    for (const auto& e : relay_lcdps_)
+      if (e.vehicle_id() != id.c_str()) lcdps.push_back(e);
+    for (const auto& d : relay_declarations_)
+      if (d.vehicle_id() != id.c_str()) declarations.push_back(d);
+  }
+}
+
 // The vehicle's own sample is invalid: it leaves the run, as a lost one does,
 // with the reason said and kept.
 void WorldService::reject(const std::string& id, const std::string& reason) {
   rejected_.emplace(id, reason);
   master_.drop(id);
+  relay_.forget(id);
   std::fprintf(stderr, "%s: vehicle %s rejected: %s\n", senders_.who().c_str(), id.c_str(), reason.c_str());
   publish_status(("vehicle " + id + " rejected: " + reason).substr(0, 255));
 }
@@ -241,11 +317,14 @@ void WorldService::step(Clock::time_point now) {
 }
 
 void WorldService::step_lockstep(Clock::time_point now) {
-  if (!master_.drop_silent(now).empty()) publish_status("vehicle lost");
+  const auto silent = master_.drop_silent(now);
+  for (const auto& id : silent) relay_.forget(id);
+  if (!silent.empty()) publish_status("vehicle lost");
   if (!master_.round_complete()) {
     for (const auto& id : master_.due_for_resend(now)) publish_reading(id);
     return;
   }
+  if (!relay_complete(now)) return;
   // Every live vehicle has answered period k with its poses for it.
   if (finish_if_over(now)) return;
   next_period(now);
@@ -262,6 +341,7 @@ void WorldService::step_realtime(Clock::time_point now) {
     const auto since = now - (slot.answered ? slot.last_answer : mission_started_);
     if (since > config_.lockstep.answer_timeout) {
       master_.drop(id);
+      relay_.forget(id);
       lost = true;
     }
   }
@@ -290,6 +370,7 @@ bool WorldService::finish_if_over(Clock::time_point now) {
 
 void WorldService::next_period(Clock::time_point now) {
   advance_period();
+  relay_events();
   ++period_;
   if (config_.publish_clock) publish_clock();
   publish_round(now);

@@ -21,10 +21,12 @@
 #include "components/lockstep_master.h"
 #include "components/run_phase.h"
 #include "components/sender_binding.h"
+#include "plume_msgs/msg/LcdpEvent.h"
 #include "plume_msgs/msg/PlumeSnapshot.h"
 #include "plume_msgs/msg/RunInfo.h"
 #include "plume_msgs/msg/RunStatus.h"
 #include "plume_msgs/msg/SensorReading.h"
+#include "plume_msgs/msg/SourceDeclaration.h"
 #include "plume_msgs/msg/VehicleAnnounce.h"
 #include "plume_msgs/msg/VehicleState.h"
 #include "rosgraph_msgs/msg/Clock.h"
@@ -32,6 +34,7 @@
 #include "world/period.h"
 #include "world/plume_model.h"
 #include "world/service/sample_checks.h"
+#include "world/service/swarm_relay.h"
 
 namespace plume::world {
 
@@ -49,6 +52,9 @@ struct WorldServiceConfig {
   // The scenario's vehicle ids: only these take a seat (an announce of any
   // other id is refused and said). Empty: any id (tests that build a config by hand).
   std::vector<std::string> vehicle_ids;
+  // The declarators each vehicle runs, by id (the names its SourceDeclarations
+  // may carry); an id absent here may declare none.
+  std::map<std::string, std::vector<std::string>> vehicle_declarators;
   std::map<std::string, std::optional<double>> vehicle_depth_m;  // instrument depth by id; absent or none: the source depth
   // Listeners that must see every reading from the start (the scorer). They
   // announce themselves with VehicleAnnounce.kind KIND_OBSERVER once they have
@@ -70,9 +76,12 @@ struct WorldServiceConfig {
 //   in   plume/vehicle_announce  VehicleAnnounce  latched   vehicles (by id) and observers
 //                                                            (KIND_OBSERVER) join while waiting
 //   in   plume/vehicle_state     VehicleState     reliable  each live vehicle's poses for period k
+//   in   plume/lcdp_event        LcdpEvent        reliable  relayed to the other vehicles (swarm_relay.h)
+//   in   plume/source_declaration SourceDeclaration reliable  likewise
 //   out  plume/run_info          RunInfo          latched   once, at construction
 //   out  plume/sensor_reading    SensorReading    reliable  per live vehicle and period: the samples
-//                                                            of period k-1, neighbours; re-sent to the silent
+//                                                            of period k-1, neighbours, the others' LCDPs and
+//                                                            declarations of round k-1; re-sent to the silent
 //   out  plume/run_status        RunStatus        latched   each phase (PHASE_*), lost vehicles, the end
 //   out  plume/plume_snapshot    PlumeSnapshot    reliable  every snapshot_period_s of simulated time
 //   out  clock                   Clock            reliable  simulated time every period, if publish_clock
@@ -123,6 +132,13 @@ class WorldService final : public components::Component {
 
   void on_announce(const plume_msgs::msg::VehicleAnnounce& a, const components::SampleOrigin& origin);
   void on_state(const plume_msgs::msg::VehicleState& s, const components::SampleOrigin& origin);
+  void on_lcdp(const plume_msgs::msg::LcdpEvent& e, const components::SampleOrigin& origin);
+  void on_declaration(const plume_msgs::msg::SourceDeclaration& d, const components::SampleOrigin& origin);
+  // An admitted vehicle's event: bound sender, valid sample (else the vehicle is rejected).
+  template <class Event, class Check>
+  bool admit_event(const Event& e, const components::SampleOrigin& origin, const char* what, Check&& check);
+  bool relay_complete(Clock::time_point now);  // lock-step: every counted event has arrived (or its vehicle left)
+  void relay_events();
   void reject(const std::string& id, const std::string& reason);
   void spin_up();
   void start_mission(Clock::time_point now);
@@ -150,6 +166,10 @@ class WorldService final : public components::Component {
   components::SenderBinding senders_;
   SampleLimits limits_;
   std::map<std::string, std::string> rejected_;
+  SwarmRelay relay_;
+  std::vector<plume_msgs::msg::LcdpEvent> relay_lcdps_;                  // this round's, reused
+  std::vector<plume_msgs::msg::SourceDeclaration> relay_declarations_;  // this round's, reused
+  std::optional<Clock::time_point> relay_wait_since_;  // the round's answers are in, events are not
   Clock::time_point now_{};  // the latest step()'s time, for handlers
   std::uint8_t phase_ = plume_msgs::msg::RunStatus_Constants::PHASE_WAITING;
   std::uint32_t period_ = 0;
@@ -164,6 +184,8 @@ class WorldService final : public components::Component {
   components::Publisher<rosgraph_msgs::msg::Clock> clock_out_;
   components::Subscriber<plume_msgs::msg::VehicleAnnounce> announce_in_;
   components::Subscriber<plume_msgs::msg::VehicleState> state_in_;
+  components::Subscriber<plume_msgs::msg::LcdpEvent> lcdp_in_;
+  components::Subscriber<plume_msgs::msg::SourceDeclaration> declaration_in_;
 };
 
 }  // namespace plume::world
