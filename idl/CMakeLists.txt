@@ -25,7 +25,9 @@ function(plume_generate_package package extra_flags out_var)
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${dir} ${extra_flags} ${idls}
-    DEPENDS ${idls}
+    COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR}/${package}/msg -DGEN_DIR=${dir}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bound_sequences.cmake
+    DEPENDS ${idls} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bound_sequences.cmake
     COMMENT "fastddsgen ${package}/msg/*.idl"
     VERBATIM)
   set(${out_var} ${${out_var}} ${sources} PARENT_SCOPE)
@@ -49,6 +51,7 @@ add_library(plume_msgs STATIC ${gen_sources})
 target_include_directories(plume_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_root}> $<BUILD_INTERFACE:${gen_root}/plume_msgs/msg>
                                                   $<INSTALL_INTERFACE:include/plume_swarm/idl_gen>
                                                   $<INSTALL_INTERFACE:include/plume_swarm/idl_gen/plume_msgs/msg>)
+target_include_directories(plume_msgs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 target_link_libraries(plume_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(plume_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

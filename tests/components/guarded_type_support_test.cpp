@@ -5,12 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <vector>
 
+#include "plume_msgs/msg/RunStatusPubSubTypes.h"
 #include "plume_msgs/msg/SensorReadingPubSubTypes.h"
+#include "plume_msgs/msg/VehicleStatePubSubTypes.h"
 
 namespace plume::components {
 namespace {
@@ -52,6 +55,59 @@ TEST(GuardedTypeSupport, RefusesTheSameSampleWithoutThrowing) {
   ASSERT_TRUE(guarded.deserialize(&out, &back));
   EXPECT_EQ(back.period(), 3u);
   EXPECT_EQ(back.vehicle_id().to_string(), "auv1");
+}
+
+template <class PubSubType, class Message>
+eprosima::fastrtps::rtps::SerializedPayload_t serialized(const Message& message) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t out(type.getSerializedSizeProvider(const_cast<Message*>(&message))());
+  EXPECT_TRUE(type.serialize(const_cast<Message*>(&message), &out));
+  return out;
+}
+
+// Found by fuzzing: fastddsgen's decoder of a sequence of strings resizes the
+// vector to the length on the wire before reading an element, so 12 bytes
+// claiming 2^32 - 1 ids asked for ~140 GB. The length is now checked against
+// the IDL's bound (64) first; without that check this test dies of bad_alloc
+// (or, for a smaller length, allocates gigabytes).
+TEST(GuardedTypeSupport, RefusesAStringSequenceLengthBeyondItsBoundBeforeAllocating) {
+  plume_msgs::msg::RunStatus status;
+  status.run_id("r");
+  status.lost_vehicle_ids().push_back("QQQQ");
+  auto payload = serialized<plume_msgs::msg::RunStatusPubSubType>(status);
+  const unsigned char marker[] = {1, 0, 0, 0, 5, 0, 0, 0, 'Q', 'Q', 'Q', 'Q'};
+  unsigned char* at = std::search(payload.data, payload.data + payload.length, std::begin(marker), std::end(marker));
+  ASSERT_NE(at, payload.data + payload.length) << "the sequence length was not found where expected";
+  std::memset(at, 0xFF, 4);
+  dds::GuardedTypeSupport<plume_msgs::msg::RunStatusPubSubType> guarded;
+  plume_msgs::msg::RunStatus back;
+  bool decoded = true;
+  EXPECT_NO_THROW(decoded = guarded.deserialize(&payload, &back));
+  EXPECT_FALSE(decoded);
+}
+
+TEST(GuardedTypeSupport, EnforcesEveryIdlSequenceBound) {
+  dds::GuardedTypeSupport<plume_msgs::msg::RunStatusPubSubType> run_status;
+  plume_msgs::msg::RunStatus status;
+  status.lost_vehicle_ids().assign(64, "auv");
+  auto at_bound = serialized<plume_msgs::msg::RunStatusPubSubType>(status);
+  plume_msgs::msg::RunStatus back_status;
+  EXPECT_TRUE(run_status.deserialize(&at_bound, &back_status));
+  EXPECT_EQ(back_status.lost_vehicle_ids().size(), 64u);
+  status.lost_vehicle_ids().push_back("auv");  // 65 > sequence<string<32>, 64>
+  auto beyond = serialized<plume_msgs::msg::RunStatusPubSubType>(status);
+  EXPECT_FALSE(run_status.deserialize(&beyond, &back_status));
+
+  // A sequence fastcdr decodes itself: sequence<Pose2D, 1000> poses.
+  dds::GuardedTypeSupport<plume_msgs::msg::VehicleStatePubSubType> vehicle_state;
+  plume_msgs::msg::VehicleState state;
+  state.poses().resize(1000);
+  auto poses_at_bound = serialized<plume_msgs::msg::VehicleStatePubSubType>(state);
+  plume_msgs::msg::VehicleState back_state;
+  EXPECT_TRUE(vehicle_state.deserialize(&poses_at_bound, &back_state));
+  state.poses().resize(1001);
+  auto poses_beyond = serialized<plume_msgs::msg::VehicleStatePubSubType>(state);
+  EXPECT_FALSE(vehicle_state.deserialize(&poses_beyond, &back_state));
 }
 
 }  // namespace
