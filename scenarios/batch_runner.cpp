@@ -1,4 +1,5 @@
 #include "scenarios/batch_runner.h"
+#include "scenarios/json_whole.h"
 
 #include <nlohmann/json.hpp>
 
@@ -296,8 +297,8 @@ BatchResult merge_shards(const std::vector<fs::path>& shard_dirs, const fs::path
                        shard_dirs.front().string());
     }
     const json b = read_json_file(dir / results_files::kBatch);
-    const auto count = b.at("shard_count").get<std::uint32_t>();
-    const auto index = b.at("shard_index").get<std::uint32_t>();
+    const auto count = whole_number_at<std::uint32_t>(b, "shard_count");
+    const auto index = whole_number_at<std::uint32_t>(b, "shard_index");
     if (shard_count == 0) {
       shard_count = count;
       seen_shard.assign(count, false);

@@ -1,4 +1,5 @@
 #include "scenarios/expectations.h"
+#include "scenarios/json_whole.h"
 
 #include <cstdio>
 
@@ -47,15 +48,15 @@ void figure_of(const json& row, const std::string& metric, bool swarm, std::opti
   if (!swarm) {
     for (const auto& [m, count] : kRunShares) {
       if (metric != m) continue;
-      const auto runs = row.at("runs").get<std::uint32_t>();
-      const auto k = row.at(count).get<std::uint32_t>();
+      const auto runs = whole_number_at<std::uint32_t>(row, "runs");
+      const auto k = whole_number_at<std::uint32_t>(row, count);
       if (runs) value = static_cast<double>(k) / runs;
       interval = wilson_interval(k, runs);
       return;
     }
     for (const auto& [m, count] : kBinShares) {
       if (metric != m) continue;
-      const auto success = row.at("success").get<std::uint32_t>();
+      const auto success = whole_number_at<std::uint32_t>(row, "success");
       if (success) value = row.at(count).get<double>() / success;
       interval = interval_from_json(row, std::string(m) + "_ci95");
       return;

@@ -1,4 +1,5 @@
 #include "scenarios/results_summary.h"
+#include "scenarios/json_whole.h"
 
 #include <fstream>
 #include <stdexcept>
@@ -63,11 +64,11 @@ nlohmann::ordered_json lcdp_statistics_to_json(const LcdpStatistics& s) {
 LcdpStatistics lcdp_statistics_from_json(const nlohmann::json& j) {
   LcdpStatistics s;
   const auto& contact = j.at("contact_origin");
-  s.contact_origin = {contact.at("find_plume").get<std::uint32_t>(), contact.at("leaf_1").get<std::uint32_t>(),
-                      contact.at("leaf_2").get<std::uint32_t>(), contact.at("leaf_3").get<std::uint32_t>()};
+  s.contact_origin = {whole_number_at<std::uint32_t>(contact, "find_plume"), whole_number_at<std::uint32_t>(contact, "leaf_1"),
+                      whole_number_at<std::uint32_t>(contact, "leaf_2"), whole_number_at<std::uint32_t>(contact, "leaf_3")};
   const auto& bins = j.at("interval_bins");
   if (bins.size() != kLcdpIntervalBins) throw std::runtime_error("interval_bins: expected 9 bins");
-  for (std::size_t i = 0; i < kLcdpIntervalBins; ++i) s.interval_bins[i] = bins[i].at("count").get<std::uint32_t>();
+  for (std::size_t i = 0; i < kLcdpIntervalBins; ++i) s.interval_bins[i] = whole_number_at<std::uint32_t>(bins[i], "count");
   s.interval_sum_s = j.at("interval_sum_s").get<double>();
   return s;
 }
@@ -114,19 +115,19 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
 
 Summary summary_from_json(const nlohmann::json& j) {
   Summary m;
-  m.runs = j.at("runs").get<std::uint32_t>();
-  m.success = j.at("success").get<std::uint32_t>();
+  m.runs = whole_number_at<std::uint32_t>(j, "runs");
+  m.success = whole_number_at<std::uint32_t>(j, "success");
   m.success_rate = j.at("success_rate").get<double>();
-  m.spurious = j.at("spurious").get<std::uint32_t>();
-  m.over_time = j.at("over_time").get<std::uint32_t>();
-  m.lost = j.at("lost").get<std::uint32_t>();
+  m.spurious = whole_number_at<std::uint32_t>(j, "spurious");
+  m.over_time = whole_number_at<std::uint32_t>(j, "over_time");
+  m.lost = whole_number_at<std::uint32_t>(j, "lost");
   m.rejected = j.value("rejected", 0U);  // absent in summaries written before the outcome existed
   m.mean_dx_m = get_opt(j, "mean_dx_m");
   m.mean_dy_m = get_opt(j, "mean_dy_m");
   m.mean_error_m = get_opt(j, "mean_error_m");
-  m.within_2m = j.at("within_2m").get<std::uint32_t>();
-  m.within_2_5m = j.at("within_2_5m").get<std::uint32_t>();
-  m.within_5_10m = j.at("within_5_10m").get<std::uint32_t>();
+  m.within_2m = whole_number_at<std::uint32_t>(j, "within_2m");
+  m.within_2_5m = whole_number_at<std::uint32_t>(j, "within_2_5m");
+  m.within_5_10m = whole_number_at<std::uint32_t>(j, "within_5_10m");
   m.mean_time_to_declare_s = get_opt(j, "mean_time_to_declare_s");
   m.mean_t_from_home_s = get_opt(j, "mean_t_from_home_s");
   m.lcdps = lcdp_statistics_from_json(j.at("lcdp_statistics"));
@@ -177,12 +178,12 @@ nlohmann::ordered_json swarm_summary_to_json(const SwarmSummary& m) {
 
 SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   SwarmSummary m;
-  m.runs = j.at("runs").get<std::uint32_t>();
-  m.runs_declared = j.at("runs_declared").get<std::uint32_t>();
-  m.declarations = j.at("declarations").get<std::uint32_t>();
-  m.consensus_success = j.at("consensus_success").get<std::uint32_t>();
+  m.runs = whole_number_at<std::uint32_t>(j, "runs");
+  m.runs_declared = whole_number_at<std::uint32_t>(j, "runs_declared");
+  m.declarations = whole_number_at<std::uint32_t>(j, "declarations");
+  m.consensus_success = whole_number_at<std::uint32_t>(j, "consensus_success");
   m.consensus_success_rate = j.at("consensus_success_rate").get<double>();
-  m.best_success = j.at("best_success").get<std::uint32_t>();
+  m.best_success = whole_number_at<std::uint32_t>(j, "best_success");
   m.best_success_rate = j.at("best_success_rate").get<double>();
   m.mean_consensus_error_m = get_opt(j, "mean_consensus_error_m");
   m.mean_best_error_m = get_opt(j, "mean_best_error_m");
@@ -196,10 +197,10 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_first_from_home_s = get_opt(j, "mean_first_from_home_s");
   m.mean_first_t_d_s = get_opt(j, "mean_first_t_d_s");
   m.min_separation_m = j.at("min_separation_m").get<double>();
-  m.runs_with_closest_approach = j.at("runs_with_closest_approach").get<std::uint32_t>();
+  m.runs_with_closest_approach = whole_number_at<std::uint32_t>(j, "runs_with_closest_approach");
   m.min_closest_approach_m = get_opt(j, "min_closest_approach_m");
   m.mean_closest_approach_m = get_opt(j, "mean_closest_approach_m");
-  m.runs_below_min_separation = j.at("runs_below_min_separation").get<std::uint32_t>();
+  m.runs_below_min_separation = whole_number_at<std::uint32_t>(j, "runs_below_min_separation");
   m.below_min_separation_rate = j.at("below_min_separation_rate").get<double>();
   m.consensus_success_rate_ci95 = interval_from_json(j, "consensus_success_rate_ci95");
   m.best_success_rate_ci95 = interval_from_json(j, "best_success_rate_ci95");

@@ -1,4 +1,5 @@
 #include "scenarios/sweep_results.h"
+#include "scenarios/json_whole.h"
 
 #include <cstdio>
 
@@ -72,8 +73,8 @@ std::string sweep_markdown(const json& sweep) {
   const json& plan = sweep.at("plan");
   const json& params = plan.at("parameters");
   std::string md = "# Sweep of `" + sweep.at("scenario").get<std::string>() + "`\n\n";
-  md += std::to_string(sweep.at("points").size()) + " points, " + std::to_string(plan.at("runs").get<std::uint32_t>()) +
-        " runs each, master seed " + std::to_string(plan.at("master_seed").get<std::uint64_t>()) +
+  md += std::to_string(sweep.at("points").size()) + " points, " + std::to_string(whole_number_at<std::uint32_t>(plan, "runs")) +
+        " runs each, master seed " + std::to_string(whole_number_at<std::uint64_t>(plan, "master_seed")) +
         (plan.at("seeds") == "common" ? " at every point (common random numbers: the points differ only by the "
                                         "parameters)"
                                       : " mixed with each point's index (independent runs per point)") +

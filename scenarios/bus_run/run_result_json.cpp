@@ -1,4 +1,5 @@
 #include "scenarios/bus_run/run_result_json.h"
+#include "scenarios/json_whole.h"
 
 namespace plume::scenarios {
 
@@ -17,7 +18,7 @@ std::vector<TracePoint> trace_points(const nlohmann::json& rows) {
   trace.reserve(rows.size());
   for (const auto& r : rows) {
     trace.push_back({r.at(0).get<double>(), Eigen::Vector2d(r.at(1).get<double>(), r.at(2).get<double>()),
-                     r.at(3).get<double>(), r.at(4).get<std::uint8_t>(), r.at(5).get<bool>(), r.at(6).get<double>()});
+                     r.at(3).get<double>(), whole_number<std::uint8_t>(r.at(4), "trace mode"), r.at(5).get<bool>(), r.at(6).get<double>()});
   }
   return trace;
 }
@@ -50,8 +51,8 @@ void to_json(nlohmann::json& j, const RunResult& r) {
 }
 
 void from_json(const nlohmann::json& j, RunResult& r) {
-  r.run_index = j.at("run_index").get<std::uint32_t>();
-  r.run_seed = j.at("run_seed").get<std::uint64_t>();
+  r.run_index = whole_number_at<std::uint32_t>(j, "run_index");
+  r.run_seed = whole_number_at<std::uint64_t>(j, "run_seed");
   r.end_t_s = j.at("end_t_s").get<double>();
   r.vehicles.clear();
   for (const auto& jv : j.at("vehicles")) {

@@ -1,4 +1,5 @@
 #include "scenarios/report/results_folder.h"
+#include "scenarios/json_whole.h"
 
 #include <algorithm>
 #include <cctype>
@@ -61,13 +62,13 @@ bool parse_trace_name(const std::string& name, std::uint32_t& run_index, std::st
 void read_summary_json(const nlohmann::ordered_json& j, const std::string& source, ResultsFolder& out) {
   try {
     out.batch.scenario = j.at("scenario").get<std::string>();
-    out.batch.master_seed = j.at("master_seed").get<std::uint64_t>();
-    out.batch.runs = j.at("runs").get<std::uint32_t>();
+    out.batch.master_seed = whole_number_at<std::uint64_t>(j, "master_seed");
+    out.batch.runs = whole_number_at<std::uint32_t>(j, "runs");
     out.batch.wall_time_s = j.value("wall_time_s", 0.0);
     out.version = j.value("version", std::string());
     if (j.contains("shard")) {
-      out.batch.shard_index = j.at("shard").at("index").get<std::uint32_t>();
-      out.batch.shard_count = j.at("shard").at("count").get<std::uint32_t>();
+      out.batch.shard_index = whole_number_at<std::uint32_t>(j.at("shard"), "index");
+      out.batch.shard_count = whole_number_at<std::uint32_t>(j.at("shard"), "count");
     }
     out.summary = GroupedSummary{};
     for (const auto& [name, m] : j.at("declarators").items()) {

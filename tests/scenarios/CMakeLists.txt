@@ -7,6 +7,7 @@ add_executable(scenarios_tests
   lcdp_statistics_test.cpp
   swarm_scoring_test.cpp
   results_runs_test.cpp
+  results_summary_test.cpp
   scenario_loader_test.cpp
   schema_bounds_test.cpp
   batch_runner_test.cpp
