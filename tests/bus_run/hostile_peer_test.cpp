@@ -108,17 +108,17 @@ TEST_P(HostilePeer, LeavesTheRunsResultUnchanged) {
   EXPECT_EQ(said.find("run_info received 0\n"), std::string::npos) << said;
 }
 
-// Not here yet: "rogue_9" and "rogue_1" (announces of ids the scenario does
-// not have). The world refuses them (said once each), but over Fast DDS the
-// run then does not start: seen by hand, the scorer has announced itself and
-// the world never receives that announce while the rogue ones keep arriving;
-// cause not found. The refusal itself is held in-process
-// (RogueAnnounces.NeverTakeASeat, rejected_vehicle_test.cpp).
+// "rogue_9" once stalled the run over Fast DDS: nine rogue ids, auv1 and the
+// scorer are eleven instances of the keyed VehicleAnnounce topic, and Fast
+// DDS's default of ten instances per reader refused the eleventh — the
+// scorer's — silently (the cause of "10 vehicles never start" too; the
+// profiles now allow 256). A flood of more ids than that is a denial of
+// service default mode does not stop (README "Security").
 INSTANTIATE_TEST_SUITE_P(IssueAttacks, HostilePeer,
                          ::testing::Values(Attack{"mission_complete"}, Attack{"empty_poses"}, Attack{"nan_poses"},
                                            Attack{"far_poses"}, Attack{"poses_1000"}, Attack{"future_period"},
                                            Attack{"declaration_2s"}, Attack{"nan_declaration"},
-                                           Attack{"run_status"}),
+                                           Attack{"run_status"}, Attack{"rogue_9"}, Attack{"rogue_1"}),
                          [](const ::testing::TestParamInfo<Attack>& i) { return std::string(i.param.name); });
 
 }  // namespace
