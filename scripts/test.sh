@@ -3,9 +3,9 @@
 # (Release) into build/, and runs the whole test suite with CTest.
 #   scripts/test.sh              the suite as CI runs it
 #   scripts/test.sh --sanitize   the same under AddressSanitizer + UBSan, in build-asan/
-# With PLUME_FUZZ_SECONDS=N in the environment it then
-# runs every libFuzzer harness for N s from its seed corpus (scripts/fuzz.sh,
-# a separate clang build in build-fuzz/); a crash fails the run.
+# Then it runs every libFuzzer harness for PLUME_FUZZ_SECONDS (default 15)
+# seconds from its seed corpus (scripts/fuzz.sh, a separate clang build in
+# build-fuzz/); a crash fails the run. PLUME_FUZZ_SECONDS=0 skips them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,6 +27,7 @@ fi
 cmake -S . -B "$build_dir" "${cmake_args[@]}"
 cmake --build "$build_dir" -j"$(nproc)"
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
-if [ -n "${PLUME_FUZZ_SECONDS:-}" ]; then
-  ./scripts/fuzz.sh "$PLUME_FUZZ_SECONDS"
+fuzz_seconds="${PLUME_FUZZ_SECONDS:-15}"
+if [ "$fuzz_seconds" != 0 ] && [ "$build_dir" = build ]; then
+  ./scripts/fuzz.sh "$fuzz_seconds"
 fi
