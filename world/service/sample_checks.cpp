@@ -143,7 +143,7 @@ Reason check_vehicle_announce(const msg::VehicleAnnounce& a, const SampleLimits&
   if (a.run_id().to_string() != l.run_id) {
     return field(T, "run_id") + " = '" + a.run_id().to_string() + "': expected '" + l.run_id + "'";
   }
-  if (a.kind().to_string() == "observer") return std::nullopt;
+  if (a.kind() == msg::VehicleAnnounce_Constants::KIND_OBSERVER) return std::nullopt;
   PLUME_CHECK(known_vehicle(T, a.vehicle_id().to_string(), l));
   return in_area(T, "home_x_m", a.home_x_m(), "home_y_m", a.home_y_m(), l);
 }
