@@ -218,7 +218,7 @@ SwarmSummary swarm_summary_from_json(const nlohmann::json& j) {
   m.mean_closest_approach_m_ci95 = interval_from_json(j, "mean_closest_approach_m_ci95");
   // Folders written before the first declaration's error was scored lack it.
   if (j.contains("first_success")) {
-    m.first_success = j.at("first_success").get<std::uint32_t>();
+    m.first_success = whole_number_at<std::uint32_t>(j, "first_success");
     m.first_success_rate = j.at("first_success_rate").get<double>();
     m.first_success_rate_ci95 = interval_from_json(j, "first_success_rate_ci95");
     m.mean_first_error_m = get_opt(j, "mean_first_error_m");

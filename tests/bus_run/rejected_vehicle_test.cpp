@@ -162,8 +162,6 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"FuturePeriod", Lie::kFuturePeriod, "VehicleState.period = 4000000000", true},
                       Case{"NanDeclaration", Lie::kNanDeclaration, "SourceDeclaration.x_m = nan", false},
                       Case{"UnknownDeclarator", Lie::kUnknownDeclarator, "siz_q", false},
-                      Case{"UncountedLcdps", Lie::kUncountedLcdps, "counted 5 LcdpEvents", true},
-                      Case{"LcdpIndexGap", Lie::kLcdpIndexGap, "LcdpEvent.index = 3: expected 0", true},
                       Case{"NanLcdp", Lie::kNanLcdp, "LcdpEvent.x_m = nan", true}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
@@ -172,6 +170,28 @@ INSTANTIATE_TEST_SUITE_P(
 
 namespace plume::scenarios {
 namespace {
+
+// Lies about what it shared, which only the world (the relay) can see: it
+// counts LCDPs it never sends, or skips an index. The world rejects it with
+// the reason; the scorer, which saw nothing wrong, records it as lost.
+TEST(SharedLcdpLies, AreRejectedByTheWorldAndScoredLost) {
+  const Scenario s = short_scenario();
+  for (const auto& [lie, reason] : {std::pair{Lie::kUncountedLcdps, "counted 5 LcdpEvents and 0 SourceDeclarations; 0 and 0 arrived"},
+                                    std::pair{Lie::kLcdpIndexGap, "LcdpEvent.index = 3: expected 0"}}) {
+    components::InProcessBus bus;
+    world::WorldService world(bus.participant("world"), world_config(s, 0, run_seed_for(s, 0)));
+    RunRecorder recorder(bus.participant("scorer"), recorder_config(s, 0, run_seed_for(s, 0)));
+    LyingVehicle liar(bus.participant("vehicle/auv1"), "auv1", run_id_for(s, 0), lie);
+    ASSERT_TRUE(components::spin_until_finished(bus, {&world, &recorder, &liar}, {&world, &recorder},
+                                                components::Component::Clock::now() + std::chrono::seconds(60)));
+    ASSERT_EQ(world.rejected_vehicles().count("auv1"), 1u) << reason;
+    EXPECT_NE(world.rejected_vehicles().at("auv1").find(reason), std::string::npos) << world.rejected_vehicles().at("auv1");
+    EXPECT_LT(world.mission_time_s(), 1.0);  // dropped at period 3, not at T_max
+    const RunResult r = recorder.result();
+    ASSERT_EQ(r.vehicles.size(), 1u);
+    EXPECT_TRUE(r.vehicles[0].lost);
+  }
+}
 
 // A participant that speaks for auv2 without being it: its LCDPs (one per
 // period, at the source) are refused by the world, reach no vehicle's swarm

@@ -75,6 +75,31 @@ TEST(MissionFigure, DrawsEveryMarkOfTheMission) {
   }
 }
 
+// A swarm: every vehicle's trajectory, its LCDPs ringed in its own colour
+// with a legend entry each, and the cooperative declaration by its own name.
+TEST(MissionFigure, ASwarmShowsWhoseLcdpsAndTheCooperativeDeclaration) {
+  Mission m = synthetic();
+  MissionVehicle b = m.vehicles.front();
+  b.id = "auv2";
+  b.home_m = {80.0, 30.0};
+  for (TracePoint& p : b.trace) p.p_m.y() = -p.p_m.y();
+  b.lcdps = {{22.0, {28.0, 1.5}, 0.0}, {27.0, {23.0, -0.5}, 0.0}};
+  b.declarations = {{"swarm_siz_f", 31.0, {20.5, 0.1}, 7}};
+  m.vehicles.push_back(b);
+  const std::string svg = mission_figure_svg(m, {"end", nullptr, m.end_t_s});
+  EXPECT_EQ(count(svg, "class=\"trajectory\""), 2u * count(mission_figure_svg(synthetic(), {"one", nullptr, 40.0}), "class=\"trajectory\""));
+  EXPECT_EQ(count(svg, "class=\"lcdp\""), 5u);
+  // Rings (and the legend's sample) in the vehicle's colour: 3 + 1 for auv1, 2 + 1 for auv2.
+  EXPECT_NE(vehicle_colour(0), vehicle_colour(1));
+  EXPECT_EQ(count(svg, "stroke=\"" + vehicle_colour(0) + "\" stroke-width=\"1.60\""), 4u);
+  EXPECT_EQ(count(svg, "stroke=\"" + vehicle_colour(1) + "\" stroke-width=\"1.60\""), 3u);
+  for (const char* label : {">LCDP of auv1</text>", ">LCDP of auv2</text>", ">Cooperative SIZ_F declaration</text>"}) {
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  }
+  EXPECT_EQ(svg.find(">LCDP</text>"), std::string::npos);  // one entry per vehicle instead
+  EXPECT_EQ(count(svg, "class=\"declaration\""), 3u);
+}
+
 TEST(MissionFigure, ShowsOnlyWhatHappenedByThePanelsTime) {
   const Mission m = synthetic();
   const PlumeSnapshot plume = plume_of_three_filaments();

@@ -23,6 +23,13 @@ inline std::array<Pose, kStepsPerPeriod> run_period(VehicleAgent& agent, const S
   return poses;
 }
 
+// The paper's mission: home (80, -30), the default area and T_max.
+inline MissionContext paper_mission() {
+  MissionContext m;
+  m.home_m = Eigen::Vector2d(80, -30);
+  return m;
+}
+
 inline Sample quiet_sample(const Pose& p, const Eigen::Vector2d& flow_mps = {2.0, 0.0}) {
   Sample s;
   s.t_s = p.t_s;

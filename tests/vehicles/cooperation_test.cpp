@@ -9,14 +9,9 @@
 namespace plume::vehicles {
 namespace {
 
+using testing::paper_mission;
 using testing::quiet_sample;
 using testing::run_period;
-
-MissionContext paper_mission() {
-  MissionContext m;
-  m.home_m = Eigen::Vector2d(80, -30);
-  return m;
-}
 
 AgentParams cooperative(bool ends_search) {
   AgentParams p;

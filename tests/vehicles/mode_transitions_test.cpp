@@ -10,14 +10,9 @@
 namespace plume::vehicles {
 namespace {
 
+using testing::paper_mission;
 using testing::quiet_sample;
 using testing::run_period;
-
-MissionContext paper_mission() {
-  MissionContext m;
-  m.home_m = Eigen::Vector2d(80, -30);
-  return m;
-}
 
 TEST(ModeTable, AllowsOnlyTheDeclaredTransitions) {
   EXPECT_TRUE(is_transition_allowed(Mode::kFindPlume, Mode::kMaintainPlume));
