@@ -160,8 +160,19 @@ void WorldService::on_lcdp(const msg::LcdpEvent& e, const components::SampleOrig
   if (Reason why = relay_.on_lcdp(id, e)) reject(id, *why);
 }
 
+// A declaration the world cannot vouch for (a foreign vehicle's own
+// declarator, which only the scorer is told about) is not relayed, and the
+// vehicle is not rejected for it: the scorer is the authority on declarations.
 void WorldService::on_declaration(const msg::SourceDeclaration& d, const components::SampleOrigin& origin) {
-  if (!admit_event(d, origin, "SourceDeclaration", check_source_declaration)) return;
+  const auto not_relayed = [&](const msg::SourceDeclaration& x, const SampleLimits& l) -> Reason {
+    if (Reason why = check_source_declaration(x, l)) {
+      senders_.say_once(origin, "declaration", "not relaying a SourceDeclaration of " + x.vehicle_id().to_string() +
+                                                   ": " + *why);
+    }
+    return std::nullopt;
+  };
+  if (!admit_event(d, origin, "SourceDeclaration", not_relayed)) return;
+  if (!config_.vehicle_ids.empty() && check_source_declaration(d, limits_)) return;
   relay_.on_declaration(d.vehicle_id().to_string(), d);
 }
 
