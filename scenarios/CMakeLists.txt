@@ -26,6 +26,10 @@ add_library(plume_scenarios STATIC
   scenario.cpp
   schema_check.cpp
   scenario_loader.cpp
+  named_registry.cpp
+  declarator_registry.cpp
+  behavior_registry.cpp
+  agent_assembly.cpp
   single_run.cpp
   results_runs.cpp
   runs_check.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/declarator_registry.h"
+
 namespace plume::scenarios {
 
 int steps_per_period(const Scenario& s) {
@@ -16,22 +18,13 @@ std::uint64_t spin_up_steps(const Scenario& s) {
 
 std::vector<std::string> declarator_names(const VehicleSpec& v) {
   std::vector<std::string> names;
-  if (v.agent.siz_t.enabled) names.emplace_back("siz_t");
-  if (v.agent.siz_f.enabled) names.emplace_back("siz_f");
+  for (const NamedPart& d : v.declarators) names.push_back(d.name);
   return names;
 }
 
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& v) {
   std::vector<std::pair<std::string, std::string>> labels;
-  char buf[96];
-  if (v.agent.siz_t.enabled) {
-    std::snprintf(buf, sizeof buf, "ε_T = %g m, %d LCDPs", v.agent.siz_t.epsilon_m, v.agent.siz_t.lcdp_count);
-    labels.emplace_back("siz_t", buf);
-  }
-  if (v.agent.siz_f.enabled) {
-    std::snprintf(buf, sizeof buf, "ε_F = %g m, N_min = %d", v.agent.siz_f.epsilon_m, v.agent.siz_f.n_min);
-    labels.emplace_back("siz_f", buf);
-  }
+  for (const NamedPart& d : v.declarators) labels.emplace_back(d.name, declarator_registry().label(d.name, d.params));
   return labels;
 }
 

@@ -4,6 +4,7 @@
 // defaults here and the schema's defaults are kept equal by a test.
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -24,11 +25,26 @@ struct MissionParams {
   double control_period_s = 0.1;   // decision period, s; a whole number (1..1000) of world steps
 };
 
+// A registered part named by the scenario (declarator_registry.h,
+// behavior_registry.h) with its params, defaults filled and checked.
+struct NamedPart {
+  std::string name;
+  nlohmann::json params = nlohmann::json::object();
+  bool operator==(const NamedPart& o) const { return name == o.name && params == o.params; }
+};
+
 struct VehicleSpec {
   std::string id = "auv1";                 // [A-Za-z0-9_-]{1,31} (DDS key string<32>), unique in the scenario
   Eigen::Vector2d home_m{80.0, -30.0};     // start and return point, m, inside the area
   std::optional<double> depth_m;           // instrument depth, m, positive down, in [0, 1e4]; none = the source depth
-  vehicles::AgentParams agent;             // dynamics, autopilot, behaviors, declarators
+  vehicles::AgentParams agent;             // dynamics, autopilot, built-in behaviors, siz_t / siz_f
+  // The declarators it runs, in order: its "declarators" list, or else
+  // siz_t then siz_f as their keys enable them (agent.siz_t / siz_f then
+  // stay disabled when listed: the list is the one place).
+  std::vector<NamedPart> declarators;
+  bool declarators_listed = false;         // from a "declarators" list
+  std::optional<NamedPart> find_plume;     // "behaviors": a replaced layer; none: the built-in
+  std::optional<NamedPart> reacquire_plume;
 };
 
 struct Scenario {
@@ -49,7 +65,7 @@ int steps_per_period(const Scenario& scenario);
 std::uint64_t spin_up_steps(const Scenario& scenario);
 
 // The declarators a vehicle runs, in the order the agent installs them
-// ("siz_t", "siz_f"); the scorer gives each one line per run.
+// (e.g. "siz_t", "siz_f"); the scorer gives each one line per run.
 std::vector<std::string> declarator_names(const VehicleSpec& vehicle);
 // The swarm's separation-loss threshold: the least avoidance.min_separation_m
 // of its vehicles (5 m by default).

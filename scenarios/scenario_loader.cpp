@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "scenarios/behavior_registry.h"
+#include "scenarios/declarator_registry.h"
 #include "scenarios/embedded_schema.h"
 #include "scenarios/json_depth.h"
 #include "scenarios/work_limits.h"
@@ -69,6 +71,95 @@ std::string parse_error_message(const std::string& source, const std::string& te
 
 bool inside(const world::Area& a, const Eigen::Vector2d& p) { return a.contains(p); }
 
+// A list and the keys it replaces cannot both be given: one would be ignored.
+void check_one_spelling(const json& vehicles, std::vector<std::string>& errors, const std::string& source) {
+  struct Spelling {
+    const char* list_pointer;  // within a vehicle
+    std::vector<const char*> keys;
+    const char* hint;
+  };
+  const Spelling spellings[] = {
+      {"/declarators", {"siz_t", "siz_f"}, "list siz_t / siz_f in declarators instead"},
+      {"/behaviors/find_plume", {"find_plume"}, "give its params in behaviors/find_plume/params"},
+      {"/behaviors/reacquire_plume", {"reacquire_plume"}, "give its params in behaviors/reacquire_plume/params"},
+  };
+  if (!vehicles.is_array()) return;
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    const json& v = vehicles[i];
+    if (!v.is_object()) continue;
+    const std::string base = "/vehicles/" + std::to_string(i);
+    for (const Spelling& sp : spellings) {
+      if (!v.contains(json::json_pointer(sp.list_pointer))) continue;
+      for (const char* key : sp.keys) {
+        if (v.contains(key)) {
+          errors.push_back(at(source, base + "/" + key,
+                              std::string("expected no \"") + key + "\" key beside " + base + sp.list_pointer +
+                                  ", found both (" + sp.hint + ")"));
+        }
+      }
+    }
+  }
+}
+
+// Resolves one named part (name lookup, params checked, defaults filled).
+template <class Registry>
+std::optional<NamedPart> named_part(const Registry& registry, const json& entry, const std::string& pointer,
+                                    const std::string& source, std::vector<std::string>& errors) {
+  NamedPart part;
+  part.name = entry.at("name").get<std::string>();
+  part.params = entry.contains("params") ? entry.at("params") : json::object();
+  const std::vector<SchemaProblem> problems = registry.resolve(part.name, part.params);
+  for (const SchemaProblem& p : problems) {
+    errors.push_back(at(source, p.pointer.empty() && !registry.contains(part.name) ? pointer + "/name"
+                                                                                  : pointer + "/params" + p.pointer,
+                        p.message));
+  }
+  if (!problems.empty()) return std::nullopt;
+  return part;
+}
+
+// The vehicle's declarator list (as listed, or siz_t / siz_f from their keys)
+// and its replaced behaviors.
+void resolve_parts(const json& v, const std::string& base, const std::string& source, VehicleSpec& spec,
+                   std::vector<std::string>& errors) {
+  if (v.contains("declarators")) {
+    spec.declarators_listed = true;
+    spec.agent.siz_t.enabled = false;
+    spec.agent.siz_f.enabled = false;
+    const json& list = v.at("declarators");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string pointer = base + "/declarators/" + std::to_string(k);
+      auto part = named_part(declarator_registry(), list[k], pointer, source, errors);
+      if (!part) continue;
+      for (const NamedPart& d : spec.declarators) {
+        if (d.name == part->name) {
+          errors.push_back(at(source, pointer + "/name",
+                              "expected each declarator once per vehicle (its rows carry its name), found \"" +
+                                  part->name + "\" again"));
+        }
+      }
+      spec.declarators.push_back(std::move(*part));
+    }
+  } else {
+    for (const char* key : {"siz_t", "siz_f"}) {
+      json params = v.at(key);
+      if (!params.at("enabled").get<bool>()) continue;
+      params.erase("enabled");
+      spec.declarators.push_back({key, std::move(params)});
+    }
+  }
+  if (v.contains("behaviors")) {
+    const json& b = v.at("behaviors");
+    if (b.contains("find_plume")) {
+      spec.find_plume = named_part(find_plume_registry(), b.at("find_plume"), base + "/behaviors/find_plume", source, errors);
+    }
+    if (b.contains("reacquire_plume")) {
+      spec.reacquire_plume =
+          named_part(reacquire_plume_registry(), b.at("reacquire_plume"), base + "/behaviors/reacquire_plume", source, errors);
+    }
+  }
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(std::vector<std::string> messages)
@@ -116,6 +207,7 @@ Scenario scenario_from_json(json doc, const std::string& source) {
   }
   report(non_finite_numbers(doc));
   report(schema.unknown_keys(doc));
+  if (doc.contains("vehicles")) check_one_spelling(doc.at("vehicles"), errors, source);
   if (!errors.empty()) throw ScenarioError(errors);
   schema.fill_defaults(doc);
   report(schema.validate(doc));
@@ -138,10 +230,10 @@ Scenario scenario_from_json(json doc, const std::string& source) {
       spec.id = v.at("id").get<std::string>();
       v.at("home_m").get_to(spec.home_m);
       if (v.contains("depth_m")) spec.depth_m = v.at("depth_m").get<double>();
-      v.erase("id");
-      v.erase("home_m");
-      v.erase("depth_m");
+      const json parts = v;
+      for (const char* key : {"id", "home_m", "depth_m", "declarators", "behaviors"}) v.erase(key);
       v.get_to(spec.agent);
+      resolve_parts(parts, where, source, spec, errors);
       s.vehicles.push_back(std::move(spec));
     }
     where = "/mission";
@@ -185,8 +277,8 @@ Scenario scenario_from_json(json doc, const std::string& source) {
       errors.push_back(at(source, base + "/home_m",
                           "expected a point inside the area, found " + doc["vehicles"][i]["home_m"].dump()));
     }
-    if (declarator_names(v).empty()) {
-      errors.push_back(at(source, base, "expected at least one enabled declarator (siz_t or siz_f), found none"));
+    if (declarator_names(v).empty() && !v.declarators_listed) {  // a list is never empty (schema)
+      errors.push_back(at(source, base, "expected at least one enabled declarator (siz_t or siz_f, or a declarators list), found none"));
     }
     if (v.agent.autopilot.speed_command_max_mps > v.agent.dynamics.speed_max_mps) {
       errors.push_back(at(source, base + "/autopilot/speed_command_max_mps",
@@ -249,6 +341,18 @@ json scenario_to_json(const Scenario& s) {
   json vehicles = json::array();
   for (const VehicleSpec& v : s.vehicles) {
     json jv = v.agent;
+    if (v.declarators_listed) {
+      jv.erase("siz_t");
+      jv.erase("siz_f");
+      json list = json::array();
+      for (const NamedPart& d : v.declarators) list.push_back({{"name", d.name}, {"params", d.params}});
+      jv["declarators"] = std::move(list);
+    }
+    for (const auto& [layer, part] : {std::pair{"find_plume", &v.find_plume}, std::pair{"reacquire_plume", &v.reacquire_plume}}) {
+      if (!*part) continue;
+      jv.erase(layer);
+      jv["behaviors"][layer] = {{"name", (*part)->name}, {"params", (*part)->params}};
+    }
     jv["id"] = v.id;
     jv["home_m"] = v.home_m;
     if (v.depth_m) jv["depth_m"] = *v.depth_m;

@@ -135,8 +135,8 @@ void JsonSchema::fill(const json& raw_node, json& value) const {
       if (!value.contains(key)) {
         if (sub.contains("default")) {
           value[key] = sub.at("default");
-        } else if (sub.value("type", "") == "object" && sub.contains("properties")) {
-          value[key] = json::object();
+        } else if (sub.value("type", "") == "object" && sub.contains("properties") && !sub.contains("required")) {
+          value[key] = json::object();  // an object with required keys cannot be made up
         } else {
           continue;
         }

@@ -31,8 +31,8 @@ class JsonSchema {
   const nlohmann::json& schema() const { return schema_; }
 
   // Adds every absent property that has a "default" (objects without one are
-  // created empty when their own properties have defaults), recursing into
-  // objects and array items.
+  // created empty when they have properties and no required keys), recursing
+  // into objects and array items.
   void fill_defaults(nlohmann::json& doc) const;
 
   // Keys not allowed by "additionalProperties": false, with the closest

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <vector>
 
+#include "scenarios/agent_assembly.h"
 #include "scenarios/closest_approach.h"
 #include "vehicles/vehicle_agent.h"
 #include "world/instrument.h"
@@ -34,7 +35,7 @@ namespace {
 struct Slot {
   Slot(const VehicleSpec& spec, const vehicles::MissionContext& mission, const world::InstrumentParams& instruments,
        std::uint64_t run_seed, const ScoringParams& scoring, int n_steps)
-      : agent(spec.agent, mission),
+      : agent(spec.agent, mission, make_agent_parts(spec)),
         instrument(instruments, world::instrument_seed_for(run_seed, spec.id), spec.depth_m),
         near(scoring.source_m, scoring.success_radius_m),
         poses(static_cast<std::size_t>(n_steps)),

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "vehicles/angles.h"
+#include "vehicles/replaceable_behaviors.h"
 #include "vehicles/types.h"
 
 namespace plume::vehicles {
@@ -36,6 +37,22 @@ class FindPlume {
  private:
   double leg_heading_rad(double upflow_rad, int cross_sign, int along_sign) const;
   FindPlumeParams params_;
+};
+
+// The built-in Find-Plume layer: this sweep behind the replaceable interface.
+class ZigZagFindPlume final : public FindPlumeBehavior {
+ public:
+  explicit ZigZagFindPlume(const FindPlumeParams& params) : sweep_(params) {}
+  void start(const Eigen::Vector2d& p_m, double upflow_rad, const Eigen::AlignedBox2d& area_m) override {
+    state_ = sweep_.start(p_m, upflow_rad, area_m);
+  }
+  Command step(const Eigen::Vector2d& p_m, double upflow_rad, const Eigen::AlignedBox2d& area_m) override {
+    return sweep_.step(p_m, upflow_rad, area_m, state_);
+  }
+
+ private:
+  FindPlume sweep_;
+  FindPlumeState state_;
 };
 
 }  // namespace plume::vehicles

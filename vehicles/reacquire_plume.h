@@ -29,6 +29,7 @@
 #include <array>
 
 #include "vehicles/angles.h"
+#include "vehicles/replaceable_behaviors.h"
 #include "vehicles/types.h"
 
 namespace plume::vehicles {
@@ -79,6 +80,25 @@ class ReacquirePlume {
   void lay_out(CloverleafState& state) const;
   bool reached(const Eigen::Vector2d& vehicle_m, const CloverleafState& state) const;
   ReacquirePlumeParams params_;
+};
+
+// The built-in Reacquire-Plume layer: the cloverleaf behind the replaceable interface.
+class CloverleafReacquire final : public ReacquireBehavior {
+ public:
+  explicit CloverleafReacquire(const ReacquirePlumeParams& params) : cloverleaf_(params) {}
+  void start(const Lcdp& lcdp, const Eigen::Vector2d& vehicle_m, int previous_side) override {
+    state_ = cloverleaf_.start(lcdp, vehicle_m, previous_side);
+  }
+  void advance(const Eigen::Vector2d& vehicle_m) override { cloverleaf_.advance(vehicle_m, state_); }
+  Command step(const Eigen::Vector2d& vehicle_m) override { return cloverleaf_.step(vehicle_m, state_); }
+  bool finished() const override { return cloverleaf_.finished(state_); }
+  int side() const override { return state_.side; }
+  int leaf() const override { return state_.leaf(); }
+  const CloverleafState& state() const { return state_; }
+
+ private:
+  ReacquirePlume cloverleaf_;
+  CloverleafState state_;
 };
 
 }  // namespace plume::vehicles

@@ -15,26 +15,41 @@ namespace {
 bool is_tracing(Mode m) {
   return m == Mode::kFindPlume || m == Mode::kMaintainPlume || m == Mode::kReacquirePlume;
 }
+
+AgentParts paper_declarators(const AgentParams& params) {
+  AgentParts parts;
+  if (params.siz_t.enabled) parts.declarators.push_back(std::make_unique<SizT>(params.siz_t));
+  if (params.siz_f.enabled) parts.declarators.push_back(std::make_unique<SizF>(params.siz_f));
+  return parts;
+}
 }  // namespace
 
 VehicleAgent::VehicleAgent(const AgentParams& params, const MissionContext& mission)
+    : VehicleAgent(params, mission, paper_declarators(params)) {}
+
+VehicleAgent::VehicleAgent(const AgentParams& params, const MissionContext& mission, AgentParts parts)
     : params_(params),
       mission_(mission),
       dynamics_(params.dynamics),
       autopilot_(params.autopilot, params.dynamics),
-      find_plume_(params.find_plume),
+      find_plume_(std::move(parts.find_plume)),
       maintain_plume_(params.maintain_plume),
-      reacquire_plume_(params.reacquire_plume),
+      reacquire_plume_(std::move(parts.reacquire_plume)),
       return_home_(params.return_home),
       avoidance_(params.avoidance) {
+  if (!find_plume_) find_plume_ = std::make_unique<ZigZagFindPlume>(params_.find_plume);
+  if (!reacquire_plume_) {
+    auto cloverleaf = std::make_unique<CloverleafReacquire>(params_.reacquire_plume);
+    builtin_cloverleaf_ = cloverleaf.get();
+    reacquire_plume_ = std::move(cloverleaf);
+  }
   state_.x_m = mission_.home_m.x();
   state_.y_m = mission_.home_m.y();
   const Eigen::Vector2d to_centre = mission_.area_m.center() - mission_.home_m;
   state_.psi_rad = to_centre.squaredNorm() > 0.0 ? std::atan2(to_centre.y(), to_centre.x()) : 0.0;
   t_s_ = mission_.t_start_s;
   command_ = Command{state_.psi_rad, params_.find_plume.speed_mps};
-  if (params_.siz_t.enabled) declarators_.push_back({std::make_unique<SizT>(params_.siz_t), false});
-  if (params_.siz_f.enabled) declarators_.push_back({std::make_unique<SizF>(params_.siz_f), false});
+  for (auto& d : parts.declarators) add_declarator(std::move(d));
   declarations_.reserve(16);
   new_lcdps_.reserve(64);
   new_declarations_.reserve(16);
@@ -44,6 +59,11 @@ VehicleAgent::VehicleAgent(const AgentParams& params, const MissionContext& miss
 void VehicleAgent::add_declarator(std::unique_ptr<Declarator> declarator) {
   assert(declarator);
   declarators_.push_back({std::move(declarator), false});
+}
+
+const CloverleafState& VehicleAgent::cloverleaf() const {
+  static const CloverleafState kNone;
+  return builtin_cloverleaf_ ? builtin_cloverleaf_->state() : kNone;
 }
 
 bool VehicleAgent::mission_complete() const {
@@ -84,14 +104,14 @@ Command VehicleAgent::decide() {
     case Mode::kFindPlume:
       if (!have_flow_) return Command{state_.psi_rad, params_.find_plume.speed_mps};
       if (!find_started_) {
-        find_state_ = find_plume_.start(p, upflow_rad(), mission_.area_m);
+        find_plume_->start(p, upflow_rad(), mission_.area_m);
         find_started_ = true;
       }
-      return find_plume_.step(p, upflow_rad(), mission_.area_m, find_state_);
+      return find_plume_->step(p, upflow_rad(), mission_.area_m);
     case Mode::kMaintainPlume:
       return maintain_plume_.step(upflow_rad(), activity_, cross_sign_);
     case Mode::kReacquirePlume:
-      return reacquire_plume_.step(p, cloverleaf_);
+      return reacquire_plume_->step(p);
     case Mode::kReturnHome:
       return return_home_.step(p, mission_.home_m);
     case Mode::kDone:
@@ -192,8 +212,8 @@ void VehicleAgent::absorb(const Sample* samples, int n) {
       if (activity_ == MaintainActivity::kTrackOut) cross_sign_ = -cross_sign_;  // new contact: counter-turn
       activity_ = MaintainActivity::kTrackIn;
     } else {  // Find-Plume or Reacquire-Plume: Maintain-Plume inhibits both
-      contact_leaf_ = mode_ == Mode::kReacquirePlume ? static_cast<std::uint8_t>(cloverleaf_.leaf()) : 0;
-      if (mode_ == Mode::kReacquirePlume) cloverleaf_side_ = cloverleaf_.side;
+      contact_leaf_ = mode_ == Mode::kReacquirePlume ? static_cast<std::uint8_t>(reacquire_plume_->leaf()) : 0;
+      if (mode_ == Mode::kReacquirePlume) cloverleaf_side_ = reacquire_plume_->side();
       set_mode(Mode::kMaintainPlume);
       activity_ = MaintainActivity::kTrackIn;
       cross_sign_ = crossing_sign(period_poses_[j].heading_rad);
@@ -219,13 +239,13 @@ void VehicleAgent::after_samples() {
     } else {
       record_lcdp();  // Maintain-Plume hands over to Reacquire-Plume
       set_mode(Mode::kReacquirePlume);
-      cloverleaf_ = reacquire_plume_.start(queue_.most_recent(0), p, cloverleaf_side_);
+      reacquire_plume_->start(queue_.most_recent(0), p, cloverleaf_side_);
     }
   }
   if (mode_ == Mode::kReacquirePlume) {
-    reacquire_plume_.advance(p, cloverleaf_);
-    if (reacquire_plume_.finished(cloverleaf_)) {
-      cloverleaf_side_ = cloverleaf_.side;
+    reacquire_plume_->advance(p);
+    if (reacquire_plume_->finished()) {
+      cloverleaf_side_ = reacquire_plume_->side();
       set_mode(Mode::kFindPlume);
       find_started_ = false;  // sweep again from here
     }

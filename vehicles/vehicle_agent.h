@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "vehicles/agent_params.h"
+#include "vehicles/agent_parts.h"
 #include "vehicles/declarator.h"
 #include "vehicles/lcdp_queue.h"
 #include "vehicles/mode.h"
@@ -31,8 +32,11 @@ class VehicleAgent {
 
   // Starts at home, at rest (u = v = r = 0), heading toward the centre of the
   // area (east if home is the centre), in Find-Plume. SIZ_T and SIZ_F are
-  // installed when enabled.
+  // installed when enabled; the behaviors are the built-ins.
   VehicleAgent(const AgentParams& params, const MissionContext& mission);
+  // The same start with exactly parts.declarators (params.siz_t / siz_f are
+  // not looked at) and, where given, replaced Find-Plume / Reacquire-Plume layers.
+  VehicleAgent(const AgentParams& params, const MissionContext& mission, AgentParts parts);
 
   // Adds a further declarator beside SIZ_T/SIZ_F (call before the mission starts).
   void add_declarator(std::unique_ptr<Declarator> declarator);
@@ -71,7 +75,8 @@ class VehicleAgent {
   MaintainActivity maintain_activity() const { return activity_; }
   // True when the last plan_period's command came from the avoidance layer.
   bool avoiding() const { return avoiding_; }
-  const CloverleafState& cloverleaf() const { return cloverleaf_; }
+  // The built-in cloverleaf's state (a default one when the layer is replaced).
+  const CloverleafState& cloverleaf() const;
   // Filtered measured flow (where the water goes), m/s; zero before the first sample.
   const Eigen::Vector2d& flow_estimate_mps() const { return flow_mps_; }
   bool has_flow_estimate() const { return have_flow_; }
@@ -95,9 +100,10 @@ class VehicleAgent {
   MissionContext mission_;
   RemusDynamics dynamics_;
   Autopilot autopilot_;
-  FindPlume find_plume_;
+  std::unique_ptr<FindPlumeBehavior> find_plume_;
   MaintainPlume maintain_plume_;
-  ReacquirePlume reacquire_plume_;
+  std::unique_ptr<ReacquireBehavior> reacquire_plume_;
+  const CloverleafReacquire* builtin_cloverleaf_ = nullptr;  // reacquire_plume_ when it is the built-in
   ReturnHome return_home_;
   Avoidance avoidance_;
 
@@ -110,7 +116,6 @@ class VehicleAgent {
   bool have_flow_ = false;
 
   // Find-Plume
-  FindPlumeState find_state_;
   bool find_started_ = false;
   // Maintain-Plume
   MaintainActivity activity_ = MaintainActivity::kTrackIn;
@@ -120,7 +125,6 @@ class VehicleAgent {
   Eigen::Vector2d last_detection_p_m_ = Eigen::Vector2d::Zero();
   double last_detection_flow_rad_ = 0.0;
   // Reacquire-Plume
-  CloverleafState cloverleaf_;
   int cloverleaf_side_ = 0;       // side m of the last cloverleaf flown, 0 before the first
   std::uint8_t contact_leaf_ = 0;  // where the current Maintain-Plume episode began (Lcdp::contact_leaf)
   // Avoidance: neighbours for the next plan_period, those of the one before

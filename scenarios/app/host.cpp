@@ -19,6 +19,7 @@
 #include "scenarios/cli/scenario_commands.h"
 #include "scenarios/cli/sweep_command.h"
 #include "scenarios/report/report.h"
+#include "scenarios/agent_assembly.h"
 #include "scenarios/batch_error.h"
 #include "scenarios/results_files.h"
 #include "scenarios/security/keys_command.h"
@@ -58,6 +59,7 @@ int run_host(int argc, char** argv) {
   app.set_version_flag("--version", std::string("plume ") + PLUME_VERSION_STRING);
   app.require_subcommand(0, 1);
 
+  ps::seal_registries();  // a host's declarators and behaviors are registered by now
   ps::register_subcommands(bus_choices(), write_report);  // run, validate, merge (scenarios)
   ps::register_sweep_subcommand(bus_choices(), write_report, [](const std::filesystem::path& dir) {
     ps::report::write_sweep_report(dir);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "components/inprocess_bus.h"
+#include "scenarios/agent_assembly.h"
 
 namespace plume::scenarios {
 
@@ -47,6 +48,7 @@ vehicles::VehicleComponentConfig vehicle_config(const Scenario& scenario, std::u
   vc.run_id = run_id_for(scenario, run_index);
   vc.home_m = vehicle.home_m;
   vc.agent = vehicle.agent;
+  vc.parts = [vehicle] { return make_agent_parts(vehicle); };
   return vc;
 }
 

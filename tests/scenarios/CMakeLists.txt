@@ -8,6 +8,7 @@ add_executable(scenarios_tests
   swarm_scoring_test.cpp
   results_runs_test.cpp
   scenario_loader_test.cpp
+  named_parts_test.cpp
   schema_bounds_test.cpp
   batch_runner_test.cpp
   paper_table1_test.cpp

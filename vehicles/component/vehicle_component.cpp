@@ -83,7 +83,8 @@ void VehicleComponent::on_info(const msg::RunInfo& info, const components::Sampl
   steps_per_period_ = static_cast<int>(info.steps_per_period());
   expected_observers_ = info.expected_observers();
   dt_s_ = info.dt_s();
-  agent_ = std::make_unique<VehicleAgent>(config_.agent, mission);
+  agent_ = config_.parts ? std::make_unique<VehicleAgent>(config_.agent, mission, config_.parts())
+                        : std::make_unique<VehicleAgent>(config_.agent, mission);
   poses_.resize(static_cast<std::size_t>(steps_per_period_));
   samples_.resize(static_cast<std::size_t>(steps_per_period_));
   answer_.poses().reserve(static_cast<std::size_t>(steps_per_period_));

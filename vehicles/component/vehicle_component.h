@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ struct VehicleComponentConfig {
   std::string run_id;  // the RunInfo.run_id to join ("" = whichever run is on the domain)
   Eigen::Vector2d home_m = Eigen::Vector2d::Zero();
   AgentParams agent;
+  // Called once per run for the agent's declarators and replaced layers;
+  // empty: SIZ_T / SIZ_F as `agent` enables them and the built-in behaviors.
+  std::function<AgentParts()> parts;
 };
 
 // Ports (topics: components/topics.h; the wire contract: idl/README.md):
