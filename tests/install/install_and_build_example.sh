@@ -1,9 +1,10 @@
 #!/bin/sh
 # The framework used from another tree, as a researcher would: install this
 # build into an empty prefix, configure and build examples/out_of_tree against
-# that prefix alone (find_package(plume_swarm)), run a scenario with the
+# that prefix alone (find_package(plume_swarm)), run its scenario (its own
+# declarator beside SIZ_T and SIZ_F, its own Find-Plume layer) with the
 # example's host in-process and over DDS (the two must give the same runs),
-# and build the Debian package.
+# check the new declarator is scored and reported, and build the Debian package.
 #   install_and_build_example.sh BUILD_DIR SOURCE_DIR SCRATCH_DIR
 set -eu
 build=$1 source=$2 scratch=$3
@@ -31,13 +32,28 @@ cmake --build "$scratch/example" -j2 >"$scratch/build.log"
 host=$scratch/example/my_plume
 "$host" --study-version
 
-scenario=$prefix/share/plume_swarm/scenarios/smoke.json
+scenario=$source/examples/out_of_tree/study_lawnmower.json
+# plume itself knows neither part: a clear refusal naming the place.
+if "$prefix/bin/plume" validate "$scenario" >"$scratch/plain.log" 2>&1; then
+  echo "the installed plume accepted a scenario naming the example's parts" >&2
+  exit 1
+fi
+grep -q "/vehicles/0/declarators/2/name: expected a registered declarator (siz_t, siz_f), found \"upflow_centroid\"" \
+  "$scratch/plain.log"
+grep -q "/vehicles/0/behaviors/find_plume/name: expected a registered Find-Plume behavior" "$scratch/plain.log"
+"$host" validate "$scenario"
+
 "$host" run "$scenario" --runs 2 -q --out "$scratch/inprocess" --junit "$scratch/junit.xml"
 "$host" run "$scenario" --runs 2 -q --bus dds --out "$scratch/dds"
 # The lines carry no timing; the two buses must agree on every one.
 cmp "$scratch/inprocess/runs.jsonl" "$scratch/dds/runs.jsonl"
-grep -q '"siz_f"' "$scratch/inprocess/summary.json"
-test -f "$scratch/inprocess/report.html"
+# The example's declarator is scored and reported under its name, beside the paper's.
+for d in siz_t siz_f upflow_centroid; do
+  test "$(grep -c "\"declarator\":\"$d\"" "$scratch/inprocess/runs.jsonl")" -eq 2
+  grep -q "\"$d\"" "$scratch/inprocess/summary.json"
+done
+grep -q "^| UPFLOW_CENTROID (r = 6 m, N_min = 6, λ = 2 m) |" "$scratch/inprocess/table.md"
+grep -q "UPFLOW_CENTROID" "$scratch/inprocess/report.html"
 
 # The Debian package, with the Debian packages it needs as dependencies.
 (cd "$build" && cpack -G DEB -B "$scratch/deb" >"$scratch/cpack.log")
