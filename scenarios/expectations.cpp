@@ -56,8 +56,7 @@ void figure_of(const json& row, const std::string& metric, bool swarm, std::opti
     }
     for (const auto& [m, count] : kBinShares) {
       if (metric != m) continue;
-      const auto success = whole_number_at<std::uint32_t>(row, "success");
-      if (success) value = row.at(count).get<double>() / success;
+      value = share_of_successes(row, count);
       interval = interval_from_json(row, std::string(m) + "_ci95");
       return;
     }

@@ -113,6 +113,12 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
   return j;
 }
 
+std::optional<double> share_of_successes(const nlohmann::json& row, const char* count_key) {
+  const auto success = whole_number_at<std::uint32_t>(row, "success");
+  if (success == 0) return std::nullopt;
+  return static_cast<double>(whole_number_at<std::uint32_t>(row, count_key)) / success;
+}
+
 Summary summary_from_json(const nlohmann::json& j) {
   Summary m;
   m.runs = whole_number_at<std::uint32_t>(j, "runs");

@@ -33,6 +33,10 @@ nlohmann::ordered_json summary_to_json(const Summary& summary);
 // A `<field>_ci95` of a summary row: [lo, hi], or none when absent (folders
 // written before intervals were reported) or null; anything else throws.
 std::optional<Interval> interval_from_json(const nlohmann::json& row, const std::string& key);
+// A bin's share of a row's successes (e.g. within_2m / success, in [0, 1]),
+// none when the row has no successes: the one definition the expectations,
+// sweep.md and the sweep page read.
+std::optional<double> share_of_successes(const nlohmann::json& row, const char* count_key);
 // Reads the fields summary_to_json writes (for merge and tests).
 Summary summary_from_json(const nlohmann::json& j);
 

@@ -29,9 +29,9 @@ std::string with_ci(const json& row, const std::string& key, const char* format,
 }
 
 std::string within_2m(const json& row) {
-  const auto success = row.value("success", 0u);
-  if (!success) return "–";
-  std::string s = fmt("%.1f %%", 100.0 * row.value("within_2m", 0u) / success);
+  const auto share = share_of_successes(row, "within_2m");
+  if (!share) return "–";
+  std::string s = fmt("%.1f %%", 100.0 * *share);
   if (const auto ci = interval_from_json(row, "within_2m_share_ci95")) {
     s += " [" + fmt("%.1f", 100.0 * ci->lo) + ", " + fmt("%.1f", 100.0 * ci->hi) + "]";
   }

@@ -51,9 +51,9 @@ constexpr Metric kMetrics[] = {
 
 std::optional<double> value_of(const json& row, const Metric& m) {
   if (m.share_of_successes) {
-    const auto success = row.value("success", 0u);
-    if (!success) return std::nullopt;
-    return m.scale * row.value(m.key, 0u) / success;
+    const auto share = share_of_successes(row, m.key);
+    if (!share) return std::nullopt;
+    return m.scale * *share;
   }
   const auto it = row.find(m.key);
   if (it == row.end() || !it->is_number()) return std::nullopt;
