@@ -7,6 +7,7 @@ add_library(plume_world_core STATIC
   plume_params.cpp
   flow_field.cpp
   filaments.cpp
+  filament_kernels.cpp
   plume_model.cpp
   instrument.cpp
   period.cpp
@@ -14,6 +15,11 @@ add_library(plume_world_core STATIC
   plume_statistics.cpp
 )
 target_link_libraries(plume_world_core PUBLIC Eigen3::Eigen plume_root_include PRIVATE plume_warnings)
+# The hot loops have AVX2 variants chosen at run time. No contraction of
+# a * b + c into a fused multiply-add, in any of them (a target with FMA, e.g.
+# AVX-512F, would otherwise contract): every variant rounds each product and
+# sum as the portable build does, so a seed gives the same plume on every x86-64.
+target_compile_options(plume_world_core PRIVATE -ffp-contract=off)
 
 # Header-only: world_config.h lists each struct's keys once.
 add_library(plume_world_config INTERFACE)

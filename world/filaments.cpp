@@ -1,6 +1,9 @@
 #include "world/filaments.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "world/filament_kernels.h"
 
 namespace plume::world {
 namespace {
@@ -23,6 +26,9 @@ Filaments::Filaments(const FilamentParams& params, const Area& area, const Eigen
       depth_(params.max_filaments),
       r_sq_(params.max_filaments),
       birth_(params.max_filaments),
+      moved_x_(params.max_filaments),
+      moved_y_(params.max_filaments),
+      moved_depth_(params.max_filaments),
       noise_(3 * params.max_filaments) {
   const double peak_max = kernel_scale_ / (params.r0_sq_m2 * std::sqrt(params.r0_sq_m2));
   const double per_filament = params.concentration_tolerance_per_cm3 / static_cast<double>(params.max_filaments);
@@ -42,15 +48,37 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   // Locals, so that the stores below cannot be taken for writes to them.
   const GridSampler grid = flow.sampler();
   const Area area = area_;
+  rng_.fill_normal(noise_.data(), draws * count_);
+  // Fast path: move every filament at once. Up to the first that left, that is
+  // exactly the loop below (filament i takes noise draws i); from there on the
+  // loop's swap-remove order decides which filament takes which draws, so the
+  // loop finishes the step from that filament (about 1 step in 10 at the paper
+  // profile has a removal).
+  const bool any_left = advect_all(grid, area, x_.data(), y_.data(), depth_.data(), noise_.data(), draws, count_,
+                                   dt_s, spread, moved_x_.data(), moved_y_.data(), moved_depth_.data());
+  std::size_t first_left = count_;
+  if (any_left) {
+    first_left = 0;
+    while (area.contains({moved_x_[first_left], moved_y_[first_left]})) ++first_left;
+  }
+  if (first_left == count_) {
+    x_.swap(moved_x_);
+    y_.swap(moved_y_);
+    depth_.swap(moved_depth_);
+  } else {
+    std::copy_n(moved_x_.data(), first_left, x_.data());
+    std::copy_n(moved_y_.data(), first_left, y_.data());
+    std::copy_n(moved_depth_.data(), first_left, depth_.data());
+  }
   double* __restrict xs = x_.data();
   double* __restrict ys = y_.data();
   double* __restrict zs = depth_.data();
   double* __restrict r_sq = r_sq_.data();
   double* __restrict birth = birth_.data();
-  rng_.fill_normal(noise_.data(), draws * count_);
-  const double* __restrict dw = noise_.data();
+  for (std::size_t k = 0; k < first_left; ++k) r_sq[k] = r0_sq + gamma * (t_end - birth[k]);
+  const double* __restrict dw = noise_.data() + draws * first_left;
   std::size_t n = count_;
-  std::size_t i = 0;
+  std::size_t i = first_left;
   while (i < n) {
     // Euler-Maruyama: dp = u(p) dt + sigma dW, u horizontal; live filaments
     // are inside the area.
@@ -95,19 +123,8 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
 }
 
 double Filaments::concentration(const Eigen::Vector2d& p_m, double depth_m) const {
-  const double px = p_m.x();
-  const double py = p_m.y();
-  const double c_sq = cutoff_sq_;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < count_; ++i) {
-    const double dx = x_[i] - px;
-    const double dy = y_[i] - py;
-    const double dz = depth_[i] - depth_m;
-    const double d_sq = dx * dx + dy * dy + dz * dz;
-    const double r_sq = r_sq_[i];
-    if (d_sq < c_sq * r_sq) sum += std::exp(-0.5 * d_sq / r_sq) / (r_sq * std::sqrt(r_sq));
-  }
-  return kernel_scale_ * sum;
+  return kernel_scale_ * kernel_sum(x_.data(), y_.data(), depth_.data(), r_sq_.data(), count_, p_m.x(), p_m.y(), depth_m,
+                                    cutoff_sq_);
 }
 
 }  // namespace plume::world

@@ -14,7 +14,8 @@
 namespace plume::world {
 
 // Read-only view of the live filaments (structure of arrays, `count` valid
-// entries each). Order is storage order: it changes as filaments leave.
+// entries each). Order is storage order: it changes as filaments leave. Valid
+// until the next step (a step may swap the arrays).
 struct FilamentView {
   std::size_t count = 0;
   const double* x_m = nullptr;
@@ -77,6 +78,9 @@ class Filaments {
   std::vector<double> depth_;
   std::vector<double> r_sq_;
   std::vector<double> birth_;
+  std::vector<double> moved_x_;  // the step's new positions before removals (swapped with x_ etc.)
+  std::vector<double> moved_y_;
+  std::vector<double> moved_depth_;
   std::vector<double> noise_;  // 3 (k3d) or 2 (k2d) N(0, 1) draws per live filament, per step
   FilamentStats stats_;
 };

@@ -1,0 +1,216 @@
+#include "world/filament_kernels.h"
+
+// GCC 12's own intrinsics (the gathers' _mm*_undefined_* operands) trip
+// -Wmaybe-uninitialized once inlined; a false positive in its headers.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace plume::world {
+namespace {
+
+struct Kernel {
+  const double* u;
+  const double* v;
+  double x0, y0, inv_dx, inv_dy;
+  double x_min, x_max, y_min, y_max;
+  std::int32_t nx, i_max, j_max;  // 32-bit: what vector gathers index with; a grid has < 2^31 nodes
+  const double* xs;
+  const double* ys;
+  const double* zs;
+  const double* dw;
+  double dt_s, spread;
+  double* x_out;
+  double* y_out;
+  double* z_out;
+};
+
+// Filaments [begin, end), one at a time: GridSampler::at's arithmetic in its order.
+template <int kDraws>
+bool advect_scalar(const Kernel& k, std::size_t begin, std::size_t end) {
+  bool left = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double fx = (k.xs[i] - k.x0) * k.inv_dx;
+    const double fy = (k.ys[i] - k.y0) * k.inv_dy;
+    const std::int32_t ci = std::min(static_cast<std::int32_t>(fx), k.i_max);
+    const std::int32_t cj = std::min(static_cast<std::int32_t>(fy), k.j_max);
+    const double tx = fx - static_cast<double>(ci);
+    const double ty = fy - static_cast<double>(cj);
+    const std::int32_t c = cj * k.nx + ci;
+    const double w00 = (1.0 - tx) * (1.0 - ty);
+    const double w10 = tx * (1.0 - ty);
+    const double w01 = (1.0 - tx) * ty;
+    const double w11 = tx * ty;
+    const double u = w00 * k.u[c] + w10 * k.u[c + 1] + w01 * k.u[c + k.nx] + w11 * k.u[c + k.nx + 1];
+    const double v = w00 * k.v[c] + w10 * k.v[c + 1] + w01 * k.v[c + k.nx] + w11 * k.v[c + k.nx + 1];
+    const double x = k.xs[i] + u * k.dt_s + k.spread * k.dw[kDraws * i];
+    const double y = k.ys[i] + v * k.dt_s + k.spread * k.dw[kDraws * i + 1];
+    k.x_out[i] = x;
+    k.y_out[i] = y;
+    k.z_out[i] = kDraws == 3 ? k.zs[i] + k.spread * k.dw[kDraws * i + 2] : k.zs[i];
+    left |= x < k.x_min || x > k.x_max || y < k.y_min || y > k.y_max;
+  }
+  return left;
+}
+
+// w00 f[c00] + w10 f[c10] + w01 f[c01] + w11 f[c11], summed left to right as GridSampler::at does.
+__attribute__((target("avx2"))) inline __m256d bilinear256(const double* f, __m128i c00, __m128i c10, __m128i c01,
+                                                           __m128i c11, __m256d w00, __m256d w10, __m256d w01,
+                                                           __m256d w11) {
+  __m256d s = _mm256_mul_pd(w00, _mm256_i32gather_pd(f, c00, 8));
+  s = _mm256_add_pd(s, _mm256_mul_pd(w10, _mm256_i32gather_pd(f, c10, 8)));
+  s = _mm256_add_pd(s, _mm256_mul_pd(w01, _mm256_i32gather_pd(f, c01, 8)));
+  return _mm256_add_pd(s, _mm256_mul_pd(w11, _mm256_i32gather_pd(f, c11, 8)));
+}
+
+// 4 filaments a lane group; the remainder one at a time.
+template <int kDraws>
+__attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n) {
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d x0 = _mm256_set1_pd(k.x0), y0 = _mm256_set1_pd(k.y0);
+  const __m256d inv_dx = _mm256_set1_pd(k.inv_dx), inv_dy = _mm256_set1_pd(k.inv_dy);
+  const __m256d dt = _mm256_set1_pd(k.dt_s), spread = _mm256_set1_pd(k.spread);
+  const __m256d x_min = _mm256_set1_pd(k.x_min), x_max = _mm256_set1_pd(k.x_max);
+  const __m256d y_min = _mm256_set1_pd(k.y_min), y_max = _mm256_set1_pd(k.y_max);
+  const __m128i nx = _mm_set1_epi32(k.nx), i_max = _mm_set1_epi32(k.i_max), j_max = _mm_set1_epi32(k.j_max);
+  const __m128i zero = _mm_setzero_si128(), one_i = _mm_set1_epi32(1);
+  const __m128i lanes = _mm_setr_epi32(0, kDraws, 2 * kDraws, 3 * kDraws);
+  __m256d left = _mm256_setzero_pd();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d px = _mm256_loadu_pd(k.xs + i);
+    const __m256d py = _mm256_loadu_pd(k.ys + i);
+    const __m256d fx = _mm256_mul_pd(_mm256_sub_pd(px, x0), inv_dx);
+    const __m256d fy = _mm256_mul_pd(_mm256_sub_pd(py, y0), inv_dy);
+    const __m128i ci = _mm_max_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(fx), i_max), zero);
+    const __m128i cj = _mm_max_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(fy), j_max), zero);
+    const __m256d tx = _mm256_sub_pd(fx, _mm256_cvtepi32_pd(ci));
+    const __m256d ty = _mm256_sub_pd(fy, _mm256_cvtepi32_pd(cj));
+    const __m128i c00 = _mm_add_epi32(_mm_mullo_epi32(cj, nx), ci);
+    const __m128i c10 = _mm_add_epi32(c00, one_i);
+    const __m128i c01 = _mm_add_epi32(c00, nx);
+    const __m128i c11 = _mm_add_epi32(c01, one_i);
+    const __m256d sx = _mm256_sub_pd(one, tx), sy = _mm256_sub_pd(one, ty);
+    const __m256d w00 = _mm256_mul_pd(sx, sy), w10 = _mm256_mul_pd(tx, sy);
+    const __m256d w01 = _mm256_mul_pd(sx, ty), w11 = _mm256_mul_pd(tx, ty);
+    const __m256d u = bilinear256(k.u, c00, c10, c01, c11, w00, w10, w01, w11);
+    const __m256d v = bilinear256(k.v, c00, c10, c01, c11, w00, w10, w01, w11);
+    const double* d = k.dw + kDraws * i;
+    const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)),
+                                    _mm256_mul_pd(spread, _mm256_i32gather_pd(d, lanes, 8)));
+    const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)),
+                                    _mm256_mul_pd(spread, _mm256_i32gather_pd(d + 1, lanes, 8)));
+    _mm256_storeu_pd(k.x_out + i, x);
+    _mm256_storeu_pd(k.y_out + i, y);
+    const __m256d pz = _mm256_loadu_pd(k.zs + i);
+    _mm256_storeu_pd(k.z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, _mm256_i32gather_pd(d + 2, lanes, 8)))
+                                              : pz);
+    left = _mm256_or_pd(left, _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x, x_min, _CMP_LT_OQ), _mm256_cmp_pd(x, x_max, _CMP_GT_OQ)),
+                                           _mm256_or_pd(_mm256_cmp_pd(y, y_min, _CMP_LT_OQ), _mm256_cmp_pd(y, y_max, _CMP_GT_OQ))));
+  }
+  return advect_scalar<kDraws>(k, i, n) || _mm256_movemask_pd(left) != 0;
+}
+
+// The scalar kernel sum: Filaments::concentration's loop.
+inline double kernel_term(double d_sq, double r_sq) { return std::exp(-0.5 * d_sq / r_sq) / (r_sq * std::sqrt(r_sq)); }
+
+double kernel_sum_scalar(const double* xs, const double* ys, const double* zs, const double* r_sq, std::size_t begin,
+                         std::size_t end, double px, double py, double pz, double c_sq, double sum) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const double dx = xs[i] - px;
+    const double dy = ys[i] - py;
+    const double dz = zs[i] - pz;
+    const double d_sq = dx * dx + dy * dy + dz * dz;
+    if (d_sq < c_sq * r_sq[i]) sum += kernel_term(d_sq, r_sq[i]);
+  }
+  return sum;
+}
+
+__attribute__((target("avx2"))) double kernel_sum_avx2(const double* xs, const double* ys, const double* zs,
+                                                       const double* r_sq, std::size_t n, double px, double py,
+                                                       double pz, double c_sq) {
+  const __m256d vx = _mm256_set1_pd(px), vy = _mm256_set1_pd(py), vz = _mm256_set1_pd(pz), vc = _mm256_set1_pd(c_sq);
+  double sum = 0.0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(xs + i), vx);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(ys + i), vy);
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(zs + i), vz);
+    const __m256d d_sq =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+    int inside = _mm256_movemask_pd(_mm256_cmp_pd(d_sq, _mm256_mul_pd(vc, _mm256_loadu_pd(r_sq + i)), _CMP_LT_OQ));
+    if (inside == 0) continue;
+    alignas(32) double d[4];
+    _mm256_store_pd(d, d_sq);
+    for (; inside != 0; inside &= inside - 1) {
+      const int j = __builtin_ctz(static_cast<unsigned>(inside));
+      sum += kernel_term(d[j], r_sq[i + static_cast<std::size_t>(j)]);
+    }
+  }
+  return kernel_sum_scalar(xs, ys, zs, r_sq, i, n, px, py, pz, c_sq, sum);
+}
+
+enum class Isa { kAvx2, kPortable };
+
+Isa detect() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2")) return Isa::kAvx2;
+  return Isa::kPortable;
+}
+
+// Once, on first use (not at static initialisation, which another file's may precede).
+Isa isa() {
+  static const Isa chosen = detect();
+  return chosen;
+}
+
+template <int kDraws>
+bool dispatch(const Kernel& k, std::size_t n) {
+  switch (isa()) {
+    case Isa::kAvx2:
+      return advect_avx2<kDraws>(k, n);
+    default:
+      return advect_scalar<kDraws>(k, 0, n);
+  }
+}
+
+}  // namespace
+
+bool advect_all(const GridSampler& grid, const Area& area, const double* xs, const double* ys, const double* zs,
+                const double* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
+                double* y_out, double* z_out) {
+  const Kernel k{grid.u,
+                 grid.v,
+                 grid.x0_m,
+                 grid.y0_m,
+                 grid.inv_dx,
+                 grid.inv_dy,
+                 area.x_min_m,
+                 area.x_max_m,
+                 area.y_min_m,
+                 area.y_max_m,
+                 static_cast<std::int32_t>(grid.nx),
+                 static_cast<std::int32_t>(grid.i_max),
+                 static_cast<std::int32_t>(grid.j_max),
+                 xs,
+                 ys,
+                 zs,
+                 dw,
+                 dt_s,
+                 spread,
+                 x_out,
+                 y_out,
+                 z_out};
+  return draws == 3 ? dispatch<3>(k, n) : dispatch<2>(k, n);
+}
+
+double kernel_sum(const double* xs, const double* ys, const double* zs, const double* r_sq, std::size_t n, double px,
+                  double py, double pz, double c_sq) {
+  if (isa() == Isa::kAvx2) return kernel_sum_avx2(xs, ys, zs, r_sq, n, px, py, pz, c_sq);
+  return kernel_sum_scalar(xs, ys, zs, r_sq, 0, n, px, py, pz, c_sq, 0.0);
+}
+
+}  // namespace plume::world

@@ -1,0 +1,35 @@
+#pragma once
+// The two loops over every live filament (Filaments::step and
+// Filaments::concentration), each with an AVX2 variant chosen at run time
+// and a portable one; both variants give bit-identical results.
+
+#include <cstddef>
+
+#include "world/area.h"
+#include "world/flow_field.h"
+
+namespace plume::world {
+
+// Filament i takes noise dw[draws * i ...]: x, y and, when draws == 3, depth
+// (draws == 2: depth is copied). Writes the moved positions to *_out and
+// returns whether any lies outside `area`. The positions are bit-identical to
+// GridSampler::at followed by the same sums, whichever code runs: an AVX2
+// kernel (4 filaments at a time, gathers for the grid corners) when the
+// processor has AVX2, portable code otherwise; neither fuses a multiply with
+// an add. (An AVX-512 kernel, 8 at a time, measured slower on the
+// development VM: world/README.md "Measured speed".)
+// One Euler-Maruyama step of every live filament at once: p' = p + u(p) dt +
+// sigma dW, u bilinear in the flow grid, as if no filament left the area
+// (Filaments::step finishes the step from the first that did).
+bool advect_all(const GridSampler& grid, const Area& area, const double* xs, const double* ys, const double* zs,
+                const double* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
+                double* y_out, double* z_out);
+
+// Sum over filaments i with d_i^2 < c_sq r_sq_i of exp(-d_i^2 / (2 r_sq_i)) /
+// r_sq_i^(3/2), d_i the 3-D distance to (px, py, pz), in index order. The
+// AVX2 variant tests 4 distances at once and sums the few within the cut-off
+// one by one, in the same order.
+double kernel_sum(const double* xs, const double* ys, const double* zs, const double* r_sq, std::size_t n, double px,
+                  double py, double pz, double c_sq);
+
+}  // namespace plume::world
