@@ -1,8 +1,5 @@
 #include "world/filament_kernels.h"
 
-// GCC 12's own intrinsics (the gathers' _mm*_undefined_* operands) trip
-// -Wmaybe-uninitialized once inlined; a false positive in its headers.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
 
 #include <algorithm>
@@ -17,7 +14,7 @@ struct Kernel {
   const double* v;
   double x0, y0, inv_dx, inv_dy;
   double x_min, x_max, y_min, y_max;
-  std::int32_t nx, i_max, j_max;  // 32-bit: what vector gathers index with; a grid has < 2^31 nodes
+  std::int32_t nx, i_max, j_max;  // 32-bit: what the vector conversions give; a grid has < 2^31 nodes
   const double* xs;
   const double* ys;
   const double* zs;
@@ -56,17 +53,27 @@ bool advect_scalar(const Kernel& k, std::size_t begin, std::size_t end) {
   return left;
 }
 
-// w00 f[c00] + w10 f[c10] + w01 f[c01] + w11 f[c11], summed left to right as GridSampler::at does.
-__attribute__((target("avx2"))) inline __m256d bilinear256(const double* f, __m128i c00, __m128i c10, __m128i c01,
-                                                           __m128i c11, __m256d w00, __m256d w10, __m256d w01,
-                                                           __m256d w11) {
-  __m256d s = _mm256_mul_pd(w00, _mm256_i32gather_pd(f, c00, 8));
-  s = _mm256_add_pd(s, _mm256_mul_pd(w10, _mm256_i32gather_pd(f, c10, 8)));
-  s = _mm256_add_pd(s, _mm256_mul_pd(w01, _mm256_i32gather_pd(f, c01, 8)));
-  return _mm256_add_pd(s, _mm256_mul_pd(w11, _mm256_i32gather_pd(f, c11, 8)));
+// w00 f[c] + w10 f[c + 1] + w01 f[c + nx] + w11 f[c + nx + 1] for 4 cells c,
+// summed left to right as GridSampler::at does. The corners are loaded as
+// adjacent pairs and transposed: AVX2 gathers are slower on processors with
+// the gather-data-sampling microcode fix.
+__attribute__((target("avx2"))) inline __m256d bilinear4(const double* f, const std::int32_t* c, std::int32_t nx,
+                                                         __m256d w00, __m256d w10, __m256d w01, __m256d w11) {
+  // Row j: (f[c], f[c + 1]) of cells 0 and 2 in a, of 1 and 3 in b; row j + 1 likewise.
+  const __m256d a0 = _mm256_set_m128d(_mm_loadu_pd(f + c[2]), _mm_loadu_pd(f + c[0]));
+  const __m256d b0 = _mm256_set_m128d(_mm_loadu_pd(f + c[3]), _mm_loadu_pd(f + c[1]));
+  const __m256d a1 = _mm256_set_m128d(_mm_loadu_pd(f + c[2] + nx), _mm_loadu_pd(f + c[0] + nx));
+  const __m256d b1 = _mm256_set_m128d(_mm_loadu_pd(f + c[3] + nx), _mm_loadu_pd(f + c[1] + nx));
+  const __m256d f00 = _mm256_unpacklo_pd(a0, b0), f10 = _mm256_unpackhi_pd(a0, b0);
+  const __m256d f01 = _mm256_unpacklo_pd(a1, b1), f11 = _mm256_unpackhi_pd(a1, b1);
+  __m256d s = _mm256_mul_pd(w00, f00);
+  s = _mm256_add_pd(s, _mm256_mul_pd(w10, f10));
+  s = _mm256_add_pd(s, _mm256_mul_pd(w01, f01));
+  return _mm256_add_pd(s, _mm256_mul_pd(w11, f11));
 }
 
-// 4 filaments a lane group; the remainder one at a time.
+// 4 filaments a lane group; the remainder one at a time. The noise of the 4
+// (kDraws interleaved per filament) is picked lane by lane.
 template <int kDraws>
 __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n) {
   const __m256d one = _mm256_set1_pd(1.0);
@@ -76,8 +83,7 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
   const __m256d x_min = _mm256_set1_pd(k.x_min), x_max = _mm256_set1_pd(k.x_max);
   const __m256d y_min = _mm256_set1_pd(k.y_min), y_max = _mm256_set1_pd(k.y_max);
   const __m128i nx = _mm_set1_epi32(k.nx), i_max = _mm_set1_epi32(k.i_max), j_max = _mm_set1_epi32(k.j_max);
-  const __m128i zero = _mm_setzero_si128(), one_i = _mm_set1_epi32(1);
-  const __m128i lanes = _mm_setr_epi32(0, kDraws, 2 * kDraws, 3 * kDraws);
+  const __m128i zero = _mm_setzero_si128();
   __m256d left = _mm256_setzero_pd();
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
@@ -89,24 +95,22 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
     const __m128i cj = _mm_max_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(fy), j_max), zero);
     const __m256d tx = _mm256_sub_pd(fx, _mm256_cvtepi32_pd(ci));
     const __m256d ty = _mm256_sub_pd(fy, _mm256_cvtepi32_pd(cj));
-    const __m128i c00 = _mm_add_epi32(_mm_mullo_epi32(cj, nx), ci);
-    const __m128i c10 = _mm_add_epi32(c00, one_i);
-    const __m128i c01 = _mm_add_epi32(c00, nx);
-    const __m128i c11 = _mm_add_epi32(c01, one_i);
+    alignas(16) std::int32_t cell[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(cell), _mm_add_epi32(_mm_mullo_epi32(cj, nx), ci));
     const __m256d sx = _mm256_sub_pd(one, tx), sy = _mm256_sub_pd(one, ty);
     const __m256d w00 = _mm256_mul_pd(sx, sy), w10 = _mm256_mul_pd(tx, sy);
     const __m256d w01 = _mm256_mul_pd(sx, ty), w11 = _mm256_mul_pd(tx, ty);
-    const __m256d u = bilinear256(k.u, c00, c10, c01, c11, w00, w10, w01, w11);
-    const __m256d v = bilinear256(k.v, c00, c10, c01, c11, w00, w10, w01, w11);
+    const __m256d u = bilinear4(k.u, cell, k.nx, w00, w10, w01, w11);
+    const __m256d v = bilinear4(k.v, cell, k.nx, w00, w10, w01, w11);
     const double* d = k.dw + kDraws * i;
     const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)),
-                                    _mm256_mul_pd(spread, _mm256_i32gather_pd(d, lanes, 8)));
+                                    _mm256_mul_pd(spread, _mm256_setr_pd(d[0], d[kDraws], d[2 * kDraws], d[3 * kDraws])));
     const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)),
-                                    _mm256_mul_pd(spread, _mm256_i32gather_pd(d + 1, lanes, 8)));
+                                    _mm256_mul_pd(spread, _mm256_setr_pd(d[1], d[kDraws + 1], d[2 * kDraws + 1], d[3 * kDraws + 1])));
     _mm256_storeu_pd(k.x_out + i, x);
     _mm256_storeu_pd(k.y_out + i, y);
     const __m256d pz = _mm256_loadu_pd(k.zs + i);
-    _mm256_storeu_pd(k.z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, _mm256_i32gather_pd(d + 2, lanes, 8)))
+    _mm256_storeu_pd(k.z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, _mm256_setr_pd(d[2], d[kDraws + 2], d[2 * kDraws + 2], d[3 * kDraws + 2])))
                                               : pz);
     left = _mm256_or_pd(left, _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x, x_min, _CMP_LT_OQ), _mm256_cmp_pd(x, x_max, _CMP_GT_OQ)),
                                            _mm256_or_pd(_mm256_cmp_pd(y, y_min, _CMP_LT_OQ), _mm256_cmp_pd(y, y_max, _CMP_GT_OQ))));

@@ -14,10 +14,9 @@ namespace plume::world {
 // (draws == 2: depth is copied). Writes the moved positions to *_out and
 // returns whether any lies outside `area`. The positions are bit-identical to
 // GridSampler::at followed by the same sums, whichever code runs: an AVX2
-// kernel (4 filaments at a time, gathers for the grid corners) when the
-// processor has AVX2, portable code otherwise; neither fuses a multiply with
-// an add. (An AVX-512 kernel, 8 at a time, measured slower on the
-// development VM: world/README.md "Measured speed".)
+// kernel (4 filaments at a time) when the processor has AVX2, portable code
+// otherwise; neither fuses a multiply with an add. (Kernels with vector
+// gathers, AVX2 and AVX-512, measured slower: world/README.md "Measured speed".)
 // One Euler-Maruyama step of every live filament at once: p' = p + u(p) dt +
 // sigma dW, u bilinear in the flow grid, as if no filament left the area
 // (Filaments::step finishes the step from the first that did).

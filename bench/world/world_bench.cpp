@@ -13,12 +13,16 @@ namespace {
 using plume::world::PlumeModel;
 using plume::world::PlumeParams;
 
+// range(0): vehicles; range(1): release rate, filaments/s (10 = the paper profile).
 void BM_WorldStep(benchmark::State& state) {
   const auto vehicles = static_cast<int>(state.range(0));
-  PlumeModel model(PlumeParams{}, 20240611);
+  PlumeParams params;
+  if (state.range(1) > 0) params.filaments.release_rate_hz = static_cast<double>(state.range(1));
+  PlumeModel model(params, 20240611);
   model.advance(120.0);
   std::vector<Eigen::Vector2d> poses;
-  for (int v = 0; v < vehicles; ++v) poses.emplace_back(40.0 + 10.0 * v, 2.0 * v - 1.0);
+  // Inside the area (the first six as before: 40, 50, ... 90 m downstream).
+  for (int v = 0; v < vehicles; ++v) poses.emplace_back(40.0 + 10.0 * (v % 6), 2.0 * (v % 24) - 1.0);
   double sink = 0.0;
   double filaments = 0.0;
   for (auto _ : state) {
@@ -35,8 +39,14 @@ void BM_WorldStep(benchmark::State& state) {
   state.counters["time_per_step"] = benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["filaments"] = filaments / steps;
   state.counters["vehicles"] = vehicles;
+  state.counters["release_hz"] = params.filaments.release_rate_hz;
 }
-BENCHMARK(BM_WorldStep)->Arg(1)->Arg(3)->Arg(10)->MinTime(2.0);
+// The paper profile with 1, 3, 10 vehicles (BM_WorldStep/1/ is the headline figure).
+BENCHMARK(BM_WorldStep)->Args({1, 0})->Args({3, 0})->Args({10, 0})->MinTime(2.0);
+// Scaling (README "Measurements"): with vehicles at 10 filaments/s, with the
+// release rate (so the live filaments) at 1 vehicle.
+BENCHMARK(BM_WorldStep)->Name("BM_WorldStepScaleVehicles")->Args({1, 10})->Args({3, 10})->Args({10, 10})->Args({32, 10})->MinTime(1.0);
+BENCHMARK(BM_WorldStep)->Name("BM_WorldStepScaleRelease")->Args({1, 5})->Args({1, 10})->Args({1, 20})->Args({1, 40})->MinTime(1.0);
 
 // The parts alone, to see where the time goes.
 void BM_FlowFieldStep(benchmark::State& state) {
