@@ -7,7 +7,7 @@ holds its `pompy/` package:
 
     git clone https://github.com/InsectRobotics/pompy /tmp/pompy
     apt-get install python3-numpy python3-scipy
-    scripts/pompy_compare.py --pompy /tmp/pompy --build build
+    /usr/bin/python3 scripts/pompy_compare.py --pompy /tmp/pompy --build build   # the system Python, which has them
 
 Both models run the paper profile (world/README.md): area [0,100]x[-50,50] m,
 source (20, 0), 21 x 21 flow grid, mean flow 2 m/s, K = 10 m^2/s, corner noise
@@ -78,7 +78,7 @@ def pompy_run(pompy_dir, z_disp, seed, spin_up_s, horizon_s, downstream_m):
                 c = c_first
             else:
                 c = conc.calc_conc_point(arr, 20.0 + d, 0.0, 0.0) * per_cm3
-            now = c > threshold
+            now = bool(c > threshold)  # a numpy bool would not serialise
             above[p] += now
             rises[p] += now and not was[p]
             was[p] = now
