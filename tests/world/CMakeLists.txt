@@ -3,6 +3,7 @@ add_executable(world_tests
   coloured_noise_test.cpp
   flow_field_test.cpp
   filaments_test.cpp
+  filament_kernels_test.cpp
   plume_model_test.cpp
   instrument_test.cpp
   period_test.cpp
