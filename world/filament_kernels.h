@@ -10,6 +10,9 @@
 
 namespace plume::world {
 
+// One Euler-Maruyama step of every live filament at once: p' = p + u(p) dt +
+// sigma dW, u bilinear in the flow grid, as if no filament left the area
+// (Filaments::step finishes the step from the first that did).
 // Filament i takes noise dw[draws * i ...]: x, y and, when draws == 3, depth
 // (draws == 2: depth is copied). Writes the moved positions to *_out and
 // returns whether any lies outside `area`. The positions are bit-identical to
@@ -17,9 +20,6 @@ namespace plume::world {
 // kernel (4 filaments at a time) when the processor has AVX2, portable code
 // otherwise; neither fuses a multiply with an add. (Kernels with vector
 // gathers, AVX2 and AVX-512, measured slower: world/README.md "Measured speed".)
-// One Euler-Maruyama step of every live filament at once: p' = p + u(p) dt +
-// sigma dW, u bilinear in the flow grid, as if no filament left the area
-// (Filaments::step finishes the step from the first that did).
 bool advect_all(const GridSampler& grid, const Area& area, const double* xs, const double* ys, const double* zs,
                 const double* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
                 double* y_out, double* z_out);
