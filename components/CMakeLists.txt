@@ -26,6 +26,8 @@ add_library(plume_components STATIC
   message_types.cpp
   dds/dds_bus.cpp
   dds/participant_pool.cpp
+  dds/discovery.cpp
+  dds/qos_mismatch.cpp
   dds/security_properties.cpp
   dds/pem_certificate.cpp
   dds/secure_peers.cpp

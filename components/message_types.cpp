@@ -9,13 +9,14 @@
 #include "plume_msgs/msg/SensorReadingPubSubTypes.h"
 #include "plume_msgs/msg/SourceDeclarationPubSubTypes.h"
 #include "plume_msgs/msg/VehicleAnnouncePubSubTypes.h"
+#include "plume_msgs/msg/VehicleAssignmentPubSubTypes.h"
 #include "plume_msgs/msg/VehicleStatePubSubTypes.h"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 
 namespace plume::components {
 
 // The generated PubSubType behind a guard against undecodable payloads
-// (dds/guarded_type_support.h); the name it registers follows -typeros2.
+// (dds/guarded_type_support.h); ROS 2 mode renames it (dds/ros2_wire_type.h).
 #define PLUME_MESSAGE_TRAITS(Package, Msg)                                     \
   template <>                                                                  \
   void* MessageTraits<Package::msg::Msg>::new_pubsub_type() {                  \
@@ -29,6 +30,7 @@ namespace plume::components {
 
 PLUME_MESSAGE_TRAITS(plume_msgs, RunInfo)
 PLUME_MESSAGE_TRAITS(plume_msgs, VehicleAnnounce)
+PLUME_MESSAGE_TRAITS(plume_msgs, VehicleAssignment)
 PLUME_MESSAGE_TRAITS(plume_msgs, SensorReading)
 PLUME_MESSAGE_TRAITS(plume_msgs, VehicleState)
 PLUME_MESSAGE_TRAITS(plume_msgs, LcdpEvent)

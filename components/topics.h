@@ -14,6 +14,7 @@
 #include "plume_msgs/msg/SensorReading.h"
 #include "plume_msgs/msg/SourceDeclaration.h"
 #include "plume_msgs/msg/VehicleAnnounce.h"
+#include "plume_msgs/msg/VehicleAssignment.h"
 #include "plume_msgs/msg/VehicleState.h"
 #include "rosgraph_msgs/msg/Clock.h"
 
@@ -23,6 +24,8 @@ namespace msg = plume_msgs::msg;
 
 inline constexpr Topic<msg::RunInfo> kRunInfo{"plume/run_info", TopicQos::latched()};
 inline constexpr Topic<msg::VehicleAnnounce> kVehicleAnnounce{"plume/vehicle_announce", TopicQos::latched()};
+// One per scenario vehicle, keyed by its id: home, depth, limits, T_max.
+inline constexpr Topic<msg::VehicleAssignment> kVehicleAssignment{"plume/vehicle_assignment", TopicQos::latched()};
 inline constexpr Topic<msg::SensorReading> kSensorReading{"plume/sensor_reading", TopicQos::reliable()};
 inline constexpr Topic<msg::VehicleState> kVehicleState{"plume/vehicle_state", TopicQos::reliable()};
 inline constexpr Topic<msg::LcdpEvent> kLcdpEvent{"plume/lcdp_event", TopicQos::reliable()};
@@ -50,8 +53,8 @@ constexpr bool all_distinct(const std::array<const char*, N>& names) {
 }  // namespace detail
 
 // One name, one type: no two declared topics share a name.
-static_assert(detail::all_distinct(std::array<const char*, 9>{
-                  kRunInfo.name, kVehicleAnnounce.name, kSensorReading.name, kVehicleState.name, kLcdpEvent.name,
+static_assert(detail::all_distinct(std::array<const char*, 10>{
+                  kRunInfo.name, kVehicleAnnounce.name, kVehicleAssignment.name, kSensorReading.name, kVehicleState.name, kLcdpEvent.name,
                   kSourceDeclaration.name, kRunStatus.name, kPlumeSnapshot.name, kClock.name}),
               "two topics of the wire contract share a name");
 

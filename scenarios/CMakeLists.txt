@@ -26,6 +26,7 @@ add_library(plume_scenarios STATIC
   scenario.cpp
   schema_check.cpp
   scenario_loader.cpp
+  external_vehicles.cpp
   single_run.cpp
   results_runs.cpp
   runs_check.cpp

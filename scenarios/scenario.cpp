@@ -15,6 +15,7 @@ std::uint64_t spin_up_steps(const Scenario& s) {
 }
 
 std::vector<std::string> declarator_names(const VehicleSpec& v) {
+  if (v.external) return v.external_declarators;
   std::vector<std::string> names;
   if (v.agent.siz_t.enabled) names.emplace_back("siz_t");
   if (v.agent.siz_f.enabled) names.emplace_back("siz_f");
@@ -23,6 +24,10 @@ std::vector<std::string> declarator_names(const VehicleSpec& v) {
 
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& v) {
   std::vector<std::pair<std::string, std::string>> labels;
+  if (v.external) {
+    for (const auto& name : v.external_declarators) labels.emplace_back(name, "external vehicle " + v.id);
+    return labels;
+  }
   char buf[96];
   if (v.agent.siz_t.enabled) {
     std::snprintf(buf, sizeof buf, "ε_T = %g m, %d LCDPs", v.agent.siz_t.epsilon_m, v.agent.siz_t.lcdp_count);
@@ -33,6 +38,13 @@ std::vector<std::pair<std::string, std::string>> declarator_labels(const Vehicle
     labels.emplace_back("siz_f", buf);
   }
   return labels;
+}
+
+std::vector<std::string> external_vehicle_ids(const Scenario& s) {
+  std::vector<std::string> ids;
+  for (const auto& v : s.vehicles)
+    if (v.external) ids.push_back(v.id);
+  return ids;
 }
 
 double swarm_min_separation_m(const Scenario& s) {

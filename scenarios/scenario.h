@@ -29,6 +29,11 @@ struct VehicleSpec {
   Eigen::Vector2d home_m{80.0, -30.0};     // start and return point, m, inside the area
   std::optional<double> depth_m;           // instrument depth, m, positive down, in [0, 1e4]; none = the source depth
   vehicles::AgentParams agent;             // dynamics, autopilot, behaviors, declarators
+  // Flown by another program that joins each run over DDS as `id`
+  // (idl/README.md); of `agent` only autopilot.speed_command_max_mps and
+  // avoidance.min_separation_m apply, sent to it on plume/vehicle_assignment.
+  bool external = false;
+  std::vector<std::string> external_declarators;  // its SourceDeclaration.declarator names (declarator_names)
 };
 
 struct Scenario {
@@ -49,13 +54,17 @@ int steps_per_period(const Scenario& scenario);
 std::uint64_t spin_up_steps(const Scenario& scenario);
 
 // The declarators a vehicle runs, in the order the agent installs them
-// ("siz_t", "siz_f"); the scorer gives each one line per run.
+// ("siz_t", "siz_f"), or an external vehicle's declarator_names; the scorer
+// gives each one line per run.
 std::vector<std::string> declarator_names(const VehicleSpec& vehicle);
 // The swarm's separation-loss threshold: the least avoidance.min_separation_m
 // of its vehicles (5 m by default).
 double swarm_min_separation_m(const Scenario& scenario);
 // Their parameters as Table I prints them, e.g. {"siz_f", "ε_F = 6 m, N_min = 6"}.
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& vehicle);
+
+// The ids of the scenario's external vehicles, in scenario order.
+std::vector<std::string> external_vehicle_ids(const Scenario& scenario);
 
 // Where the scorer puts the source, the mean-flow frame and T_max.
 ScoringParams scoring_params(const Scenario& scenario);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scenarios/embedded_schema.h"
+#include "scenarios/external_vehicles.h"
 #include "scenarios/json_depth.h"
 #include "scenarios/work_limits.h"
 #include "vehicles/vehicle_agent.h"
@@ -117,6 +118,8 @@ Scenario scenario_from_json(json doc, const std::string& source) {
   report(non_finite_numbers(doc));
   report(schema.unknown_keys(doc));
   if (!errors.empty()) throw ScenarioError(errors);
+  report(external_vehicle_problems(doc));  // before defaults fill the groups an external vehicle may not set
+  if (!errors.empty()) throw ScenarioError(errors);
   schema.fill_defaults(doc);
   report(schema.validate(doc));
   if (!errors.empty()) throw ScenarioError(errors);
@@ -138,9 +141,9 @@ Scenario scenario_from_json(json doc, const std::string& source) {
       spec.id = v.at("id").get<std::string>();
       v.at("home_m").get_to(spec.home_m);
       if (v.contains("depth_m")) spec.depth_m = v.at("depth_m").get<double>();
-      v.erase("id");
-      v.erase("home_m");
-      v.erase("depth_m");
+      spec.external = v.at("external").get<bool>();
+      if (v.contains("declarator_names")) v.at("declarator_names").get_to(spec.external_declarators);
+      for (const char* key : {"id", "home_m", "depth_m", "external", "declarator_names"}) v.erase(key);
       v.get_to(spec.agent);
       s.vehicles.push_back(std::move(spec));
     }
@@ -186,7 +189,8 @@ Scenario scenario_from_json(json doc, const std::string& source) {
                           "expected a point inside the area, found " + doc["vehicles"][i]["home_m"].dump()));
     }
     if (declarator_names(v).empty()) {
-      errors.push_back(at(source, base, "expected at least one enabled declarator (siz_t or siz_f), found none"));
+      errors.push_back(at(source, base, v.external ? "expected declarator_names (the external vehicle's declarators), found none"
+                                                   : "expected at least one enabled declarator (siz_t or siz_f), found none"));
     }
     if (v.agent.autopilot.speed_command_max_mps > v.agent.dynamics.speed_max_mps) {
       errors.push_back(at(source, base + "/autopilot/speed_command_max_mps",
@@ -249,6 +253,13 @@ json scenario_to_json(const Scenario& s) {
   json vehicles = json::array();
   for (const VehicleSpec& v : s.vehicles) {
     json jv = v.agent;
+    if (v.external) {  // written only when set, so native scenarios keep their digest
+      json groups = json::object();
+      for (const char* g : kExternalVehicleGroups) groups[g] = jv.at(g);
+      jv = std::move(groups);  // the only groups an external vehicle may carry (external_vehicles.h)
+      jv["external"] = true;
+      jv["declarator_names"] = v.external_declarators;
+    }
     jv["id"] = v.id;
     jv["home_m"] = v.home_m;
     if (v.depth_m) jv["depth_m"] = *v.depth_m;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scenarios/closest_approach.h"
+#include "scenarios/external_vehicles.h"
 #include "vehicles/vehicle_agent.h"
 #include "world/instrument.h"
 #include "world/period.h"
@@ -56,6 +57,7 @@ struct Slot {
 
 RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uint64_t run_seed,
                      const RunOptions& options) {
+  refuse_external_vehicles(scenario, "the direct loop");
   world::PlumeModel plume(scenario.world, world::plume_seed_for(run_seed));
   const std::uint64_t spin_steps = spin_up_steps(scenario);
   for (std::uint64_t i = 0; i < spin_steps; ++i) plume.step();

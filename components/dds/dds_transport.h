@@ -6,7 +6,7 @@ namespace plume::components {
 
 enum class DdsTransport {
   kSharedMemory,  // profile plume_shm: all participants on one host (default)
-  kUdp,           // profile plume_udp: participants on several hosts
+  kUdp,           // profile plume_udp: UDPv4 only; several hosts, namespaces or vendors
 };
 
 }  // namespace plume::components

@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "components/dds/embedded_profiles.h"
+#include "components/dds/qos_mismatch.h"
 #include "components/dds/secure_peers.h"
 
 namespace plume::components::dds {
@@ -47,12 +48,13 @@ void load_profiles_once() {
 }
 
 fdds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport transport,
-                                         const DdsSecurity& security) {
+                                         const DdsSecurity& security, const DdsDiscovery& discovery) {
   load_profiles_once();
   std::lock_guard<std::mutex> lock(pool_mutex());
-  using Key = std::tuple<std::uint32_t, DdsTransport, std::string, std::string>;
+  using Key = std::tuple<std::uint32_t, DdsTransport, std::string, std::string, std::string>;
   static std::map<Key, fdds::DomainParticipant*> pool;
-  auto& slot = pool[Key{domain_id, transport, security.dir, security.identity}];
+  const bool udp = transport == DdsTransport::kUdp;
+  auto& slot = pool[Key{domain_id, transport, security.dir, security.identity, udp ? discovery.key() : ""}];
   if (!slot) {
     const char* profile = transport == DdsTransport::kUdp ? "plume_udp" : "plume_shm";
     auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -60,11 +62,13 @@ fdds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport t
     if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error(std::string("no Fast DDS participant profile ") + profile);
     }
-    fdds::DomainParticipantListener* listener = nullptr;
+    if (udp) apply_discovery(discovery, qos);
+    // Never deleted: the participant lives until the process ends and Fast
+    // DDS's threads may call its listener until then, exit handlers included.
+    fdds::DomainParticipantListener* listener = new QosMismatchReport();
     if (security.enabled()) {
       add_security_properties(security, qos.properties());
-      // Never deleted: the participant lives until the process ends and Fast
-      // DDS's threads may call its listener until then, exit handlers included.
+      delete listener;
       listener = new SecurePeers(security.identity);
     }
     // Mask none: discovery and authentication callbacks are not masked, and

@@ -1,5 +1,5 @@
 #pragma once
-// One DomainParticipant per (domain, transport) per process, created on first
+// One DomainParticipant per (domain, transport, discovery) per process, created on first
 // use and kept for the life of the process: Fast DDS 2.9 never reuses
 // participant ids inside a process, so creating one per run would run out.
 // With DDS Security the identity is part of the key: one participant per
@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "components/dds/dds_transport.h"
+#include "components/dds/discovery.h"
 #include "components/dds/security_properties.h"
 
 namespace eprosima::fastdds::dds {
@@ -22,8 +23,11 @@ namespace plume::components::dds {
 void load_profiles_once();
 
 // Throws std::runtime_error naming the file and the reason if `security`
-// names credentials that cannot be used (security_properties.h).
+// names credentials that cannot be used (security_properties.h), and
+// std::invalid_argument if `discovery` names a peer that does not resolve.
+// `discovery` applies to UDP only (shared memory needs no peers).
 eprosima::fastdds::dds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport transport,
-                                                           const DdsSecurity& security = {});
+                                                           const DdsSecurity& security = {},
+                                                           const DdsDiscovery& discovery = {});
 
 }  // namespace plume::components::dds

@@ -2,13 +2,17 @@
 // join a plume-swarm run. It uses the generated types and the raw Fast DDS
 // API — nothing of the framework — and flies a simple kinematic surge-and-cast
 // strategy of its own:
-//   * a unicycle at 1.5 m/s, turning at most 30 deg/s;
+//   * a unicycle at 1.5 m/s (or its assigned speed limit, if lower), turning at most 30 deg/s;
 //   * detecting: head up-flow (against the measured flow);
 //   * lost contact: cast across the flow, widening, until the next detection;
 //   * after 40 detections it declares the most up-flow detection point so far
 //     ("upflow_hit") and then drifts home.
 //
-//   foreign_vehicle DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y [SECURITY_DIR]
+//   foreign_vehicle DOMAIN_ID VEHICLE_ID [SECURITY_DIR]
+//
+// It needs nothing else: its home, speed limit and run come from its
+// VehicleAssignment (plume/vehicle_assignment, latched, keyed by id), the
+// run's timing and area from RunInfo.
 //
 // SECURITY_DIR: a credentials folder from `plume keys` that holds an identity
 // for VEHICLE_ID; the vehicle then joins a secure run (DDS Security, the
@@ -32,8 +36,8 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +51,7 @@
 #include "plume_msgs/msg/SensorReadingPubSubTypes.h"
 #include "plume_msgs/msg/SourceDeclarationPubSubTypes.h"
 #include "plume_msgs/msg/VehicleAnnouncePubSubTypes.h"
+#include "plume_msgs/msg/VehicleAssignmentPubSubTypes.h"
 #include "plume_msgs/msg/VehicleStatePubSubTypes.h"
 
 using namespace eprosima::fastdds::dds;
@@ -109,25 +114,25 @@ struct Strategy {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 6) {
-    std::fprintf(stderr, "usage: %s DOMAIN_ID VEHICLE_ID RUN_ID HOME_X HOME_Y [SECURITY_DIR]\n", argv[0]);
+  if (argc < 3 || argc > 4) {
+    std::fprintf(stderr, "usage: %s DOMAIN_ID VEHICLE_ID [SECURITY_DIR]\n", argv[0]);
     return 2;
   }
   const auto domain = static_cast<DomainId_t>(std::strtoul(argv[1], nullptr, 10));
   const std::string id = argv[2];
-  const std::string run_id = argv[3];
+  const bool secure = argc > 3;
+  std::string run_id;  // from the assignment
   Strategy s;
-  s.x_m = s.home_x_m = std::atof(argv[4]);
-  s.y_m = s.home_y_m = std::atof(argv[5]);
 
-  // Shared memory only, as the framework's default profile (plume_shm).
+  // Fast DDS's defaults: shared memory and UDPv4, so it meets plume runs on
+  // shared memory (plume_shm, the default) and on UDP (plume_udp, which
+  // external-vehicle runs use; their participants announce themselves to
+  // localhost by unicast, so it is found without multicast too).
   DomainParticipantQos pqos = PARTICIPANT_QOS_DEFAULT;
-  pqos.transport().use_builtin_transports = false;
-  pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   PublisherQos pub_qos = PUBLISHER_QOS_DEFAULT;
   SubscriberQos sub_qos = SUBSCRIBER_QOS_DEFAULT;
-  if (argc > 6) {
-    const std::string dir = argv[6];
+  if (secure) {
+    const std::string dir = argv[3];
     const std::string mine = dir + "/" + id + "/";
     auto& p = pqos.properties().properties();
     p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
@@ -145,7 +150,7 @@ int main(int argc, char** argv) {
   DomainParticipant* participant = DomainParticipantFactory::get_instance()->create_participant(domain, pqos);
   if (!participant) {
     std::fprintf(stderr, "foreign_vehicle: cannot create a participant on domain %u%s\n", unsigned(domain),
-                 argc > 6 ? " with these credentials" : "");
+                 secure ? " with these credentials" : "");
     return 1;
   }
   Publisher* pub = participant->create_publisher(pub_qos);
@@ -157,6 +162,7 @@ int main(int argc, char** argv) {
     return participant->create_topic(name, ts.get_type_name(), TOPIC_QOS_DEFAULT);
   };
   Topic* t_info = topic("plume/run_info", new msg::RunInfoPubSubType());
+  Topic* t_assignment = topic("plume/vehicle_assignment", new msg::VehicleAssignmentPubSubType());
   Topic* t_announce = topic("plume/vehicle_announce", new msg::VehicleAnnouncePubSubType());
   Topic* t_reading = topic("plume/sensor_reading", new msg::SensorReadingPubSubType());
   Topic* t_state = topic("plume/vehicle_state", new msg::VehicleStatePubSubType());
@@ -167,25 +173,20 @@ int main(int argc, char** argv) {
   DataWriter* state_w = pub->create_datawriter(t_state, writer_qos(false));
   DataWriter* decl_w = pub->create_datawriter(t_decl, writer_qos(false));
   DataReader* info_r = sub->create_datareader(t_info, reader_qos(true));
+  DataReader* assignment_r = sub->create_datareader(t_assignment, reader_qos(true));
   DataReader* reading_r = sub->create_datareader(t_reading, reader_qos(false));
   DataReader* status_r = sub->create_datareader(t_status, reader_qos(true));
 
-  msg::VehicleAnnounce announce;
-  announce.vehicle_id(id);
-  announce.run_id(run_id);
-  announce.home_x_m(s.home_x_m);
-  announce.home_y_m(s.home_y_m);
-  announce.kind("foreign-example");
-  announce_w->write(&announce);
-
   WaitSet waitset;
-  for (DataReader* r : {info_r, reading_r, status_r}) {
+  for (DataReader* r : {info_r, assignment_r, reading_r, status_r}) {
     r->get_statuscondition().set_enabled_statuses(StatusMask::data_available());
     waitset.attach_condition(r->get_statuscondition());
   }
 
   msg::RunInfo info;
   bool have_info = false;
+  bool have_assignment = false;
+  double speed_mps = kSpeedMps;
   std::uint32_t steps = 10;
   double dt_s = 0.01;
   bool answered_any = false;
@@ -202,17 +203,35 @@ int main(int argc, char** argv) {
     msg::RunStatus status;
     while (status_r->take_next_sample(&status, &si) == ReturnCode_t::RETCODE_OK) {
       const bool ended = status.phase() == phases::PHASE_FINISHED || status.phase() == phases::PHASE_ABORTED;
-      if (si.valid_data && status.run_id() == run_id.c_str() && ended) {
+      if (si.valid_data && have_assignment && status.run_id() == run_id.c_str() && ended) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the last answer get out
         // An orderly goodbye; with security it also stops Fast DDS's threads
         // before OpenSSL's at-exit cleanup runs under them.
-        for (DataReader* r : {info_r, reading_r, status_r}) waitset.detach_condition(r->get_statuscondition());
+        for (DataReader* r : {info_r, assignment_r, reading_r, status_r})
+          waitset.detach_condition(r->get_statuscondition());
         participant->delete_contained_entities();
         DomainParticipantFactory::get_instance()->delete_participant(participant);
         return 0;
       }
     }
-    while (info_r->take_next_sample(&info, &si) == ReturnCode_t::RETCODE_OK) {
+    msg::VehicleAssignment assignment;
+    while (!have_assignment && assignment_r->take_next_sample(&assignment, &si) == ReturnCode_t::RETCODE_OK) {
+      if (!si.valid_data || assignment.vehicle_id() != id.c_str()) continue;
+      // Ours: join its run from its home, within its speed limit.
+      have_assignment = true;
+      run_id = assignment.run_id().to_string();
+      s.x_m = s.home_x_m = assignment.home_x_m();
+      s.y_m = s.home_y_m = assignment.home_y_m();
+      speed_mps = std::min(kSpeedMps, assignment.speed_max_mps());
+      msg::VehicleAnnounce announce;
+      announce.vehicle_id(id);
+      announce.run_id(run_id);
+      announce.home_x_m(s.home_x_m);
+      announce.home_y_m(s.home_y_m);
+      announce.kind("foreign-example");
+      announce_w->write(&announce);
+    }
+    while (have_assignment && info_r->take_next_sample(&info, &si) == ReturnCode_t::RETCODE_OK) {
       if (si.valid_data && info.run_id() == run_id.c_str()) {
         have_info = true;
         steps = info.steps_per_period();
@@ -266,7 +285,7 @@ int main(int argc, char** argv) {
       const double goal = s.goal_heading(reading.t_s());
       answer.period(reading.period());
       answer.t_s(reading.t_s());
-      answer.speed_mps(kSpeedMps);
+      answer.speed_mps(speed_mps);
       answer.mode(s.declared ? modes::MODE_RETURN_HOME : modes::MODE_MAINTAIN_PLUME);
       const bool home = s.declared && std::hypot(s.home_x_m - s.x_m, s.home_y_m - s.y_m) < 3.0;
       answer.mission_complete(home);
@@ -281,8 +300,8 @@ int main(int argc, char** argv) {
           answer.poses().push_back(p);
           const double turn = std::max(-kMaxTurnRadps * dt_s, std::min(kMaxTurnRadps * dt_s, wrap(goal - s.heading_rad)));
           s.heading_rad = wrap(s.heading_rad + turn);
-          s.x_m = std::min(info.area_x_max_m(), std::max(info.area_x_min_m(), s.x_m + kSpeedMps * dt_s * std::cos(s.heading_rad)));
-          s.y_m = std::min(info.area_y_max_m(), std::max(info.area_y_min_m(), s.y_m + kSpeedMps * dt_s * std::sin(s.heading_rad)));
+          s.x_m = std::min(info.area_x_max_m(), std::max(info.area_x_min_m(), s.x_m + speed_mps * dt_s * std::cos(s.heading_rad)));
+          s.y_m = std::min(info.area_y_max_m(), std::max(info.area_y_min_m(), s.y_m + speed_mps * dt_s * std::sin(s.heading_rad)));
         }
       }
       state_w->write(&answer);

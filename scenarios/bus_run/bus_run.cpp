@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "components/inprocess_bus.h"
+#include "scenarios/external_vehicles.h"
 
 namespace plume::scenarios {
 
@@ -34,6 +35,15 @@ world::WorldServiceConfig world_config(const Scenario& scenario, std::uint32_t r
   for (const auto& v : scenario.vehicles) {
     wc.vehicle_depth_m[v.id] = v.depth_m;
     wc.vehicle_ids.push_back(v.id);
+    plume_msgs::msg::VehicleAssignment a;
+    a.vehicle_id(v.id);
+    a.home_x_m(v.home_m.x());
+    a.home_y_m(v.home_m.y());
+    a.speed_max_mps(v.agent.autopilot.speed_command_max_mps);
+    a.min_separation_m(v.agent.avoidance.min_separation_m);
+    a.external(v.external);
+    for (const auto& name : declarator_names(v)) a.declarators().push_back(name);
+    wc.assignments.push_back(std::move(a));
   }
   wc.expected_observers = 1;  // the run recorder
   wc.snapshot_period_s = 1.0; // PlumeSnapshot at 1 Hz for viewers
@@ -79,6 +89,7 @@ RunResult run_on_bus(components::Bus& bus, const Scenario& scenario, std::uint32
 
   std::vector<std::unique_ptr<vehicles::VehicleComponent>> fleet;
   for (const auto& v : scenario.vehicles) {
+    if (v.external) continue;  // another program's; the world waits for it to announce
     fleet.push_back(
         std::make_unique<vehicles::VehicleComponent>(bus.participant("vehicle/" + v.id), vehicle_config(scenario, run_index, v)));
   }
@@ -95,6 +106,7 @@ RunResult run_on_bus(components::Bus& bus, const Scenario& scenario, std::uint32
 
 RunResult run_single_inprocess(const Scenario& scenario, std::uint32_t run_index, std::uint64_t run_seed,
                                const RunOptions& options) {
+  refuse_external_vehicles(scenario, "the in-process bus");
   components::InProcessBus bus;
   BusRunOptions o;
   o.run = options;

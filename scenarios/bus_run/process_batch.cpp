@@ -19,6 +19,10 @@ RunFunction process_run_function(const BusRunSetup& setup) {
   o.scratch_dir = setup.results_dir / results_files::kTempDir;
   o.domain_base = setup.domain_base;
   o.security_dir = setup.security_dir;
+  o.startup_timeout_s = setup.startup_timeout_s;
+  o.peers = setup.peers;
+  o.discovery_server = setup.discovery_server;
+  if (!o.peers.empty() || !o.discovery_server.empty()) o.transport = "udp";
   return [o](const Scenario& s, std::uint32_t i, std::uint64_t seed, const RunOptions& ro) {
     return run_in_processes(o, s, i, seed, ro);
   };

@@ -26,6 +26,7 @@ namespace {
 
 using Clock = components::Component::Clock;
 constexpr int kExitPeerGone = 3;
+namespace msg = plume_msgs::msg;
 
 struct CommonArgs {
   std::string scenario;
@@ -37,6 +38,8 @@ struct CommonArgs {
   double startup_timeout_s = 60.0;  // waiting for the other components
   double silence_timeout_s = 10.0;  // nothing heard from the run for this long: peers gone
   std::string security_dir;         // DDS Security credentials (plume keys); empty: none
+  std::string peers;                // --peers host[,host...]: unicast discovery peers besides localhost
+  std::string discovery_server;     // --discovery-server HOST:PORT
 };
 
 void add_common(CLI::App* sub, CommonArgs& a) {
@@ -54,13 +57,22 @@ void add_common(CLI::App* sub, CommonArgs& a) {
       ->check(duration_option_range());
   sub->add_option("--security", a.security_dir,
                   "DDS Security credentials folder (from plume keys); this component uses its own identity in it");
+  sub->add_option("--peers", a.peers,
+                  "Hosts (names or IPv4 addresses, comma-separated) to announce to by unicast besides localhost; "
+                  "implies --transport udp");
+  sub->add_option("--discovery-server", a.discovery_server,
+                  "HOST:PORT of a Fast DDS Discovery Server (fastdds discovery -i 0) to discover through instead; "
+                  "implies --transport udp");
 }
 
 // `identity`: the role this process speaks as under --security.
 components::DdsBusOptions bus_options(const CommonArgs& a, const std::string& identity) {
   components::DdsBusOptions o;
   o.domain_id = a.domain;
-  o.transport = a.transport == "udp" ? components::DdsTransport::kUdp : components::DdsTransport::kSharedMemory;
+  const bool udp = a.transport == "udp" || !a.peers.empty() || !a.discovery_server.empty();
+  o.transport = udp ? components::DdsTransport::kUdp : components::DdsTransport::kSharedMemory;
+  o.discovery.peers = components::dds::split_peer_list(a.peers);
+  o.discovery.server = a.discovery_server;
   o.ros2_naming = a.ros2;
   if (!a.security_dir.empty()) o.security = {a.security_dir, identity};
   return o;
@@ -108,6 +120,22 @@ Scenario load(const CommonArgs& a) {
   return s;
 }
 
+// Who a world that never started waited for, external vehicles marked.
+std::string never_came(const Scenario& s, const world::WorldService& world) {
+  std::string text;
+  for (const auto& id : world.missing_vehicles()) {
+    bool external = false;
+    for (const auto& v : s.vehicles) external = external || (v.id == id && v.external);
+    text += (text.empty() ? "" : ", ") + std::string(external ? "external vehicle " : "vehicle ") + id +
+            " never announced itself";
+  }
+  if (world.missing_observers() > 0) {
+    text += (text.empty() ? "" : "; ") + std::to_string(world.missing_observers()) +
+            " observer(s) (the scorer) never announced";
+  }
+  return text.empty() ? "everyone announced, but not every reader matched the world's SensorReading writer" : text;
+}
+
 int world_command(const CommonArgs& a, std::size_t observers, double answer_timeout_s, double realtime_speed) {
   const Scenario s = load(a);
   components::DdsBus bus(bus_options(a, "world"));
@@ -117,13 +145,18 @@ int world_command(const CommonArgs& a, std::size_t observers, double answer_time
   wc.realtime_speed = realtime_speed;
   wc.lockstep.answer_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(answer_timeout_s * 1000));
   world::WorldService world(bus, wc);
-  std::string why;
-  // The world is the clock: it waits for its vehicles, never times out on silence alone.
-  CommonArgs patient = a;
-  patient.silence_timeout_s = 1e9;
-  if (!spin_supervised(bus, {&world}, world, patient, why)) {
-    std::fprintf(stderr, "plume world: %s\n", why.c_str());
-    return kExitPeerGone;
+  // The world is the clock: it never times out on silence (a silent vehicle
+  // is dropped by the lock-step), only on a run that never starts.
+  const auto give_up = Clock::now() + seconds(a.startup_timeout_s);
+  while (!world.finished()) {
+    const auto now = Clock::now();
+    world.step(now);
+    if (world.phase() == msg::RunStatus_Constants::PHASE_WAITING && now > give_up) {
+      std::fprintf(stderr, "plume world: run %s did not start within --startup-timeout %g s on DDS domain %u: %s\n",
+                   wc.run_id.c_str(), a.startup_timeout_s, a.domain, never_came(s, world).c_str());
+      return kExitPeerGone;
+    }
+    bus.spin_once(std::chrono::microseconds(2000));
   }
   linger(bus);
   for (const auto& id : world.lost_vehicles()) std::fprintf(stderr, "plume world: vehicle %s lost\n", id.c_str());
@@ -140,6 +173,11 @@ int vehicle_command(const CommonArgs& a, const std::string& id) {
     if (v.id == id) spec = &v;
   if (!spec) {
     std::fprintf(stderr, "error: %s: no vehicle with id '%s' in /vehicles\n", a.scenario.c_str(), id.c_str());
+    return kExitUsage;
+  }
+  if (spec->external) {
+    std::fprintf(stderr, "error: %s: vehicle '%s' is external (\"external\": true): another program flies it\n",
+                 a.scenario.c_str(), id.c_str());
     return kExitUsage;
   }
   components::DdsBus bus(bus_options(a, id));

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "components/process/child_process.h"
+#include "scenarios/bus_run/bus_run.h"
 #include "scenarios/bus_run/domain_claim.h"
 #include "scenarios/bus_run/run_result_json.h"
 
@@ -44,11 +46,19 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
     }
   } remove_result{result_file};
 
+  // External vehicles are other programs, most likely of another DDS
+  // vendor: they cannot join over Fast DDS's shared memory, so such a run
+  // goes over UDP (idl/README.md, "Discovery").
+  const std::vector<std::string> external = external_vehicle_ids(scenario);
+  const std::string transport = external.empty() ? o.transport : "udp";
   auto common = [&](const char* command) {
     std::vector<std::string> argv{exe, command, o.scenario_path, "--run", std::to_string(run_index),
                                   "--seed", std::to_string(scenario.master_seed), "--domain",
-                                  std::to_string(domain), "--transport", o.transport};
+                                  std::to_string(domain), "--transport", transport,
+                                  "--startup-timeout", std::to_string(o.startup_timeout_s)};
     if (o.ros2) argv.push_back("--ros2");
+    if (!o.peers.empty()) argv.insert(argv.end(), {"--peers", o.peers});
+    if (!o.discovery_server.empty()) argv.insert(argv.end(), {"--discovery-server", o.discovery_server});
     if (!o.security_dir.empty()) argv.insert(argv.end(), {"--security", o.security_dir});
     return argv;
   };
@@ -73,14 +83,24 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
   components::ChildProcess world(world_argv);
   std::vector<std::unique_ptr<components::ChildProcess>> vehicles;
   for (const auto& v : scenario.vehicles) {
+    if (v.external) continue;
     pause();
     auto argv = common("vehicle");
     argv.insert(argv.end(), {"--id", v.id});
     vehicles.push_back(std::make_unique<components::ChildProcess>(argv));
   }
 
+  std::string external_text;
+  for (const auto& id : external) external_text += (external_text.empty() ? "" : ", ") + id;
+  if (!external.empty()) {
+    // What the operators of the external vehicles need to join this run.
+    std::fprintf(stderr, "%s run %u: DDS domain %u (UDP), run id %s: waiting up to %g s for external vehicle%s %s\n",
+                 scenario.name.c_str(), run_index, domain, run_id_for(scenario, run_index).c_str(),
+                 o.startup_timeout_s, external.size() == 1 ? "" : "s", external_text.c_str());
+  }
+
   const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<std::int64_t>(o.wall_limit_s * 1000));
+                        std::chrono::milliseconds(static_cast<std::int64_t>((o.wall_limit_s + o.startup_timeout_s) * 1000));
   int world_status = -1, scorer_status = -1;
   while (world_status < 0 || scorer_status < 0) {
     if (world_status < 0) world_status = world.poll();
@@ -100,7 +120,9 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
   if (world_status != 0) {
     throw std::runtime_error(what + ": the world process " +
                              (world_status < 0 ? "did not finish in time" : "failed with status " +
-                                                                                 std::to_string(world_status)));
+                                                                                 std::to_string(world_status)) +
+                             (external.empty() ? "" : " (it waits for the external vehicles " + external_text +
+                                                          "; its message above names any that never came)"));
   }
   if (scorer_status != 0) {
     throw std::runtime_error(what + ": the scorer process " +

@@ -30,6 +30,9 @@ struct ProcessRunOptions {
   std::string transport = "shm";
   bool ros2 = false;
   double answer_timeout_s = 2.0;
+  double startup_timeout_s = 60.0;
+  std::string peers;             // --peers of every component (comma-separated hosts)
+  std::string discovery_server;  // --discovery-server of every component  // the world waits this long for every vehicle (external ones too) and the scorer
   double wall_limit_s = 600.0;
   std::string security_dir;     // DDS Security credentials (plume keys); empty: none
 };

@@ -15,6 +15,7 @@
 
 #include "components/cli/subcommand_registry.h"
 #include "scenarios/batch_runner.h"
+#include "scenarios/cli/duration_option.h"
 #include "scenarios/cli/expectation_verdict.h"
 #include "scenarios/results_files.h"
 #include "scenarios/shard_from_environment.h"
@@ -65,6 +66,9 @@ struct RunArgs {
   std::string bus;
   std::uint32_t domain_base = 100;
   std::string security;
+  double startup_timeout_s = 60.0;
+  std::string peers;
+  std::string discovery_server;
   std::string junit;
   std::optional<std::uint32_t> shard_count;
 };
@@ -89,7 +93,8 @@ int run_command(const RunArgs& a, const RunFunctionFactory& bus, const AfterBatc
     o.trace_runs = a.trace;
     o.progress = a.quiet ? Progress::Style::kOff : Progress::Style::kAuto;
     o.folder_lock = std::make_shared<FolderLock>(o.out_dir, "plume run");  // held for the report too
-    const BatchResult r = run_batch(s, o, bus(BusRunSetup{o.out_dir, a.domain_base, a.security}));
+    const BatchResult r = run_batch(s, o, bus(BusRunSetup{o.out_dir, a.domain_base, a.security, a.startup_timeout_s, a.peers,
+                                                     a.discovery_server}));
     if (r.runs_resumed) {
       std::printf("resumed %u completed runs, ran %u\n", r.runs_resumed, r.runs_executed);
     }
@@ -171,6 +176,16 @@ void register_subcommands(BusChoices buses, AfterBatch after_batch) {
         ->check(CLI::IsMember(names));
     sub->add_option("--security", args->security,
                     "DDS Security credentials folder (from plume keys); with --bus dds");
+    sub->add_option("--startup-timeout", args->startup_timeout_s,
+                    "With --bus dds: seconds each run waits for its components, external vehicles included, "
+                    "before it fails naming the missing ones")
+        ->check(duration_option_range());
+    sub->add_option("--peers", args->peers,
+                    "With --bus dds: hosts (comma-separated) every component announces itself to by unicast besides "
+                    "localhost, for peers on other hosts; the run goes over UDP");
+    sub->add_option("--discovery-server", args->discovery_server,
+                    "With --bus dds: HOST:PORT of a Fast DDS Discovery Server every component discovers through; "
+                    "the run goes over UDP");
     sub->add_option("--junit", args->junit,
                     "Write the verdicts of the scenario's expectations as JUnit XML to this file "
                     "(exit status 4 when one fails)");

@@ -17,6 +17,9 @@ struct BusRunSetup {
   std::filesystem::path results_dir;  // holds scenario.json (what the runs load) and tmp/ (their scratch)
   std::uint32_t domain_base = 100;    // --domain-base: the first DDS domain a run may claim
   std::string security_dir;           // --security: DDS Security credentials (empty: none; a bus without a network refuses one)
+  double startup_timeout_s = 60.0;    // --startup-timeout: how long a run waits for its components (external vehicles too)
+  std::string peers;                  // --peers: unicast discovery peers of every component (implies UDP)
+  std::string discovery_server;       // --discovery-server HOST:PORT (implies UDP)
 };
 
 // How `plume run --bus NAME` executes one run of a batch: the factory gets

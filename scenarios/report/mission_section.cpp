@@ -47,6 +47,12 @@ std::vector<std::uint32_t> mission_runs(const ResultsFolder& folder) {
 }
 
 std::string missions_html(const ResultsFolder& folder) {
+  // The figures replay the run on the direct loop, which cannot fly another program's vehicle.
+  const std::vector<std::string> external = external_vehicle_ids(folder.scenario);
+  if (!external.empty()) {
+    return "<p class=\"note\">No mission figures: they replay a run, and " + external.front() +
+           " is an external vehicle (another program) that no replay can fly.</p>\n";
+  }
   std::string html;
   for (const std::uint32_t run : mission_runs(folder)) {
     const Mission m = replay_mission(folder, run);

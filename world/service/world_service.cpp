@@ -28,6 +28,7 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
       window_{config_.spin_up_s, config_.t_max_s, config_.steps_per_period * config_.plume.dt_s},
       senders_("plume world (run " + config_.run_id + ")"),
       info_out_(bus.advertise(topics::kRunInfo)),
+      assignment_out_(bus.advertise(topics::kVehicleAssignment)),
       reading_out_(bus.advertise(topics::kSensorReading)),
       status_out_(bus.advertise(topics::kRunStatus)),
       snapshot_out_(bus.advertise(topics::kPlumeSnapshot)),
@@ -58,6 +59,15 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
   for (const auto& id : config_.vehicle_ids) known.push_back({id, {}});
   limits_ = sample_limits(info, std::move(known));
   info_out_.publish(info);
+  for (msg::VehicleAssignment a : config_.assignments) {
+    const std::string id = a.vehicle_id().to_string();
+    const auto depth = config_.vehicle_depth_m.find(id);
+    a.run_id(config_.run_id);
+    a.depth_m(depth != config_.vehicle_depth_m.end() && depth->second ? *depth->second : config_.plume.source_depth_m);
+    a.t_start_s(config_.spin_up_s);
+    a.t_max_s(config_.t_max_s);
+    assignment_out_.publish(a);
+  }
   publish_status("waiting for vehicles");
 }
 
@@ -132,6 +142,27 @@ void WorldService::reject(const std::string& id, const std::string& reason) {
   master_.drop(id);
   std::fprintf(stderr, "%s: vehicle %s rejected: %s\n", senders_.who().c_str(), id.c_str(), reason.c_str());
   publish_status(("vehicle " + id + " rejected: " + reason).substr(0, 255));
+}
+
+std::vector<std::string> WorldService::missing_vehicles() const {
+  std::vector<std::string> missing;
+  for (const auto& id : config_.vehicle_ids)
+    if (!master_.has_participant(id) && vehicles_.find(id) == vehicles_.end()) missing.push_back(id);
+  return missing;
+}
+
+std::size_t WorldService::missing_observers() const {
+  return observers_.size() >= config_.expected_observers ? 0 : config_.expected_observers - observers_.size();
+}
+
+std::string WorldService::waiting_reason() const {
+  std::string text;
+  for (const auto& id : missing_vehicles()) text += (text.empty() ? "" : ", ") + id;
+  if (text.empty() && missing_observers() == 0) return "waiting for the readers to match";
+  std::string reason = "waiting for vehicles";
+  if (!text.empty()) reason += ": " + text;
+  if (missing_observers() > 0) reason += "; observers missing: " + std::to_string(missing_observers());
+  return reason;
 }
 
 void WorldService::spin_up() {
@@ -222,6 +253,14 @@ void WorldService::step(Clock::time_point now) {
       if (master_.live().size() >= config_.expected_vehicles && observers_.size() >= config_.expected_observers &&
           reading_out_.matched_readers() >= config_.expected_vehicles + config_.expected_observers) {
         spin_up();
+      } else if (next_waiting_status_ == Clock::time_point{}) {
+        next_waiting_status_ = now + std::chrono::seconds(1);
+      } else if (now >= next_waiting_status_) {
+        // A heartbeat that says whom the run waits for: the peers that are
+        // here hear the world (their silence timeout does not run out while
+        // an external vehicle takes its time), a newcomer sees what is missing.
+        next_waiting_status_ = now + std::chrono::seconds(1);
+        publish_status(waiting_reason());
       }
       return;
     case phases::PHASE_SPIN_UP:

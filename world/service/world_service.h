@@ -26,6 +26,7 @@
 #include "plume_msgs/msg/RunStatus.h"
 #include "plume_msgs/msg/SensorReading.h"
 #include "plume_msgs/msg/VehicleAnnounce.h"
+#include "plume_msgs/msg/VehicleAssignment.h"
 #include "plume_msgs/msg/VehicleState.h"
 #include "rosgraph_msgs/msg/Clock.h"
 #include "world/instrument.h"
@@ -50,6 +51,9 @@ struct WorldServiceConfig {
   // other id is refused and said). Empty: any id (tests that build a config by hand).
   std::vector<std::string> vehicle_ids;
   std::map<std::string, std::optional<double>> vehicle_depth_m;  // instrument depth by id; absent or none: the source depth
+  // What the scenario tells each vehicle (plume/vehicle_assignment): id, home,
+  // limits, external, declarators; the world fills in run_id, depth and times.
+  std::vector<plume_msgs::msg::VehicleAssignment> assignments;
   // Listeners that must see every reading from the start (the scorer). They
   // announce themselves with VehicleAnnounce.kind KIND_OBSERVER once they have
   // matched every writer they read; the run starts when all have, and the
@@ -71,6 +75,7 @@ struct WorldServiceConfig {
 //                                                            (KIND_OBSERVER) join while waiting
 //   in   plume/vehicle_state     VehicleState     reliable  each live vehicle's poses for period k
 //   out  plume/run_info          RunInfo          latched   once, at construction
+//   out  plume/vehicle_assignment VehicleAssignment latched  once per scenario vehicle (keyed by id), at construction
 //   out  plume/sensor_reading    SensorReading    reliable  per live vehicle and period: the samples
 //                                                            of period k-1, neighbours; re-sent to the silent
 //   out  plume/run_status        RunStatus        latched   each phase (PHASE_*), lost vehicles, the end
@@ -99,6 +104,10 @@ class WorldService final : public components::Component {
   std::uint8_t phase() const { return phase_; }
   double mission_time_s() const { return model_.time_s() - config_.spin_up_s; }
   const std::vector<std::string>& lost_vehicles() const { return master_.dropped(); }
+  // While waiting: the scenario's vehicles that have not announced yet, in
+  // config order, and how many observers are still missing.
+  std::vector<std::string> missing_vehicles() const;
+  std::size_t missing_observers() const;
   // Vehicles dropped for an invalid sample, with the reason (also in lost_vehicles()).
   const std::map<std::string, std::string>& rejected_vehicles() const { return rejected_; }
   // Samples ignored because their sender is not the id's participant.
@@ -130,6 +139,7 @@ class WorldService final : public components::Component {
   void publish_reading(const std::string& id);
   void publish_round(Clock::time_point now);
   void publish_status(const std::string& reason);
+  std::string waiting_reason() const;
   void publish_snapshot();
   void publish_clock();
   void finish(const std::string& reason, Clock::time_point now);
@@ -155,9 +165,11 @@ class WorldService final : public components::Component {
   std::uint32_t period_ = 0;
   double next_snapshot_s_ = 0.0;
   Clock::time_point mission_started_{};
+  Clock::time_point next_waiting_status_{};  // while waiting, RunStatus names the missing once a second
   double mission_wall_s_ = 0.0;
 
   components::Publisher<plume_msgs::msg::RunInfo> info_out_;
+  components::Publisher<plume_msgs::msg::VehicleAssignment> assignment_out_;
   components::Publisher<plume_msgs::msg::SensorReading> reading_out_;
   components::Publisher<plume_msgs::msg::RunStatus> status_out_;
   components::Publisher<plume_msgs::msg::PlumeSnapshot> snapshot_out_;
