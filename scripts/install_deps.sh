@@ -15,6 +15,9 @@ packages=(
   slurm-wlm munge  # tests/cluster: a real single-node Slurm runs the job-array scripts
   jq  # tests/cluster: compares summary.json files
   file  # cpack -G DEB finds the ELF files to hand to dpkg-shlibdeps with it (tests/install)
+  cyclonedds-dev cyclonedds-tools  # idl/examples/cyclone_vehicle: the cross-vendor vehicle (C API, idlc) of tests/bus_run
+  fastdds-tools  # `fastdds discovery`: the Discovery Server of the discovery tests and multi-host runs (docs/multi_host.md)
+  iproute2  # ip link / ip netns: the no-multicast and two-namespace tests of tests/bus_run
 )
 
 missing=()

@@ -6,9 +6,14 @@
 
   Participants:
     plume_shm  shared memory only: every component of a run on one host (default).
-    plume_udp  UDPv4 (plus shared memory between local peers) for runs across
-               hosts. maxInitialPeersRange is raised from 2.9's default of 4,
-               which silently stops discovery past four participants per host.
+    plume_udp  UDPv4 only, for runs across hosts, network namespaces and
+               vendors (no shared memory: two network namespaces share /dev/shm,
+               so Fast DDS would bypass the network between them, and other
+               vendors cannot use Fast DDS's segments). maxInitialPeersRange
+               is raised from 2.9's default of 4, which silently stops
+               discovery past four participants per host. Its unicast
+               discovery peers (localhost and the peers option) are set at run time
+               (components/dds/discovery.h).
   Writers / readers:
     plume_reliable  reliable, volatile: the lock-step topics and events. The
                     reader keeps all until taken; the writer keeps the last 32
@@ -20,6 +25,11 @@
                     at once (vehicles, a scorer, any other peer) a reader's
                     KEEP_LAST 1 would lose all but the last of an instance
                     and the run would never start.
+    plume_reliable_keyless, plume_latched_keyless
+                    the same for ROS 2 mode, where every type is keyless (rmw's
+                    types have no key): one instance per topic, so the writer
+                    keeps 256 samples in it (one latched assignment per vehicle
+                    of the largest swarm, with room) and the reader all.
   Every profile raises the instance limit from Fast DDS's default of 10:
   every topic is keyed by vehicle (or run), so with the default an eleventh
   announcing vehicle (10 vehicles and the scorer) was silently refused by
@@ -66,7 +76,6 @@
       <rtps>
         <userTransports>
           <transport_id>plume_udp_transport</transport_id>
-          <transport_id>plume_shm_transport</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -143,6 +152,72 @@
           <max_samples>102400</max_samples>
           <max_instances>256</max_instances>
           <max_samples_per_instance>400</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+    </data_reader>
+
+    <data_writer profile_name="plume_reliable_keyless">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="plume_reliable_keyless">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>102400</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>102400</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+    </data_reader>
+
+    <data_writer profile_name="plume_latched_keyless">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+    </data_writer>
+    <data_reader profile_name="plume_latched_keyless">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>102400</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>102400</max_samples_per_instance>
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
