@@ -1,8 +1,10 @@
 # The wire contract: fastddsgen turns idl/plume_msgs/msg/*.idl into C++ types
 # and PubSubTypes inside the build tree at build time; nothing generated is
-# committed. PLUME_ROS2_TYPE_NAMES switches to ROS 2 type naming (-typeros2).
+# committed. ROS 2 mode (rmw type names, keyless) is chosen at run time
+# (components/dds/ros2_wire_type.h), so one build speaks both.
+# plume_msgs/package.xml and plume_msgs/CMakeLists.txt make the same files a
+# ROS 2 interface package (colcon); this build never reads them.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
-option(PLUME_ROS2_TYPE_NAMES "Generate ROS 2 compatible type names (fastddsgen -typeros2)" OFF)
 
 set(gen_root ${CMAKE_BINARY_DIR}/idl_gen)
 
@@ -31,12 +33,8 @@ function(plume_generate_package package extra_flags out_var)
   set(${out_var} ${${out_var}} ${sources} PARENT_SCOPE)
 endfunction()
 
-set(plume_flags "")
-if(PLUME_ROS2_TYPE_NAMES)
-  set(plume_flags -typeros2)
-endif()
 set(gen_sources)
-plume_generate_package(plume_msgs "${plume_flags}" gen_sources)
+plume_generate_package(plume_msgs "" gen_sources)
 # ROS 2's own types (rt/clock) always carry ROS 2 type names.
 plume_generate_package(builtin_interfaces -typeros2 gen_sources)
 plume_generate_package(rosgraph_msgs -typeros2 gen_sources)
@@ -55,3 +53,20 @@ set_target_properties(plume_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # An example foreign vehicle: the generated types and raw Fast DDS only.
 add_executable(foreign_vehicle examples/foreign_vehicle.cpp)
 target_link_libraries(foreign_vehicle PRIVATE plume_msgs plume_warnings)
+
+# A foreign vehicle on another vendor, Eclipse Cyclone DDS (C API; Debian's
+# cyclonedds-dev), over the C types its idlc generates from the same IDL:
+# built only where Cyclone is installed, flown beside native vehicles by
+# tests/bus_run (cross-vendor test).
+find_package(CycloneDDS CONFIG QUIET)
+if(CycloneDDS_FOUND)
+  enable_language(C)
+  file(GLOB plume_idls CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plume_msgs/msg/*.idl)
+  idlc_generate(TARGET plume_msgs_cyclone FILES ${plume_idls} INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}
+                BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} DEFAULT_EXTENSIBILITY final)
+  add_executable(cyclone_vehicle examples/cyclone_vehicle.c)
+  target_link_libraries(cyclone_vehicle PRIVATE plume_msgs_cyclone CycloneDDS::ddsc m)
+  message(STATUS "Cyclone DDS ${CycloneDDS_VERSION} found: building the cross-vendor vehicle (cyclone_vehicle)")
+else()
+  message(STATUS "Cyclone DDS not found (Debian: cyclonedds-dev, cyclonedds-tools): no cross-vendor vehicle")
+endif()

@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "components/dds/participant_pool.h"
+#include "components/dds/qos_mismatch.h"
+#include "components/dds/ros2_wire_type.h"
 #include "components/dds/secure_peers.h"
 
 namespace plume::components {
@@ -27,16 +29,20 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-const char* profile_for(const TopicQos& qos) {
-  return qos.durability == Durability::kTransientLocal ? "plume_latched" : "plume_reliable";
+// Keyless (ROS 2 mode) topics have one instance: their profiles hold as
+// many samples in it as keyed ones hold in all instances (plume_profiles.xml).
+const char* profile_for(const TopicQos& qos, bool keyless) {
+  if (qos.durability == Durability::kTransientLocal) return keyless ? "plume_latched_keyless" : "plume_latched";
+  return keyless ? "plume_reliable_keyless" : "plume_reliable";
 }
 
 // Topics and types belong to the participant, shared by every DdsBus on it.
 fdds::Topic& topic_on(fdds::DomainParticipant& participant, const std::string& wire_name,
-                      const TypeOps& ops) {
+                      const TypeOps& ops, bool ros2) {
   static std::mutex m;
   std::lock_guard<std::mutex> lock(m);
   fdds::TypeSupport type(static_cast<fdds::TopicDataType*>(ops.new_pubsub_type()));
+  if (ros2) dds::make_ros2_wire_type(*type);
   if (!participant.find_type(type.get_type_name())) {
     if (type.register_type(&participant) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("cannot register DDS type " + type.get_type_name());
@@ -142,7 +148,7 @@ class DdsReader final : public detail::ReaderImpl {
 }  // namespace
 
 DdsBus::DdsBus(const DdsBusOptions& options) : options_(options), impl_(std::make_shared<Impl>()) {
-  impl_->participant = &dds::participant_for(options.domain_id, options.transport, options.security);
+  impl_->participant = &dds::participant_for(options.domain_id, options.transport, options.security, options.discovery);
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   if (options.security.enabled()) {
@@ -160,14 +166,19 @@ DdsBus::DdsBus(const DdsBusOptions& options) : options_(options), impl_(std::mak
 
 DdsBus::~DdsBus() = default;
 
+std::vector<std::string> DdsBus::qos_mismatches() const {
+  const auto* report = dynamic_cast<const dds::QosMismatchReport*>(impl_->participant->get_listener());
+  return report ? report->messages() : std::vector<std::string>{};
+}
+
 std::string DdsBus::wire_topic_name(const std::string& topic) const {
   return options_.ros2_naming ? "rt/" + topic : topic;
 }
 
 std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic,
                                                         const TypeOps& ops, const TopicQos& qos) {
-  auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops);
-  auto* writer = impl_->publisher->create_datawriter_with_profile(&t, profile_for(qos));
+  auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
+  auto* writer = impl_->publisher->create_datawriter_with_profile(&t, profile_for(qos, options_.ros2_naming));
   if (!writer) throw std::runtime_error("cannot create DDS writer on " + t.get_name());
   return std::make_shared<DdsWriter>(impl_, writer);
 }
@@ -175,9 +186,9 @@ std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic
 std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic,
                                                         const TypeOps& ops, const TopicQos& qos,
                                                         detail::ErasedHandler handler) {
-  auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops);
+  auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
   auto state = std::make_unique<Impl::ReaderState>();
-  state->reader = impl_->subscriber->create_datareader_with_profile(&t, profile_for(qos));
+  state->reader = impl_->subscriber->create_datareader_with_profile(&t, profile_for(qos, options_.ros2_naming));
   if (!state->reader) throw std::runtime_error("cannot create DDS reader on " + t.get_name());
   state->ops = &ops;
   state->handler = std::move(handler);

@@ -8,8 +8,10 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "components/bus.h"
+#include "components/dds/discovery.h"
 #include "components/dds/dds_transport.h"
 #include "components/dds/security_properties.h"
 
@@ -18,7 +20,10 @@ namespace plume::components {
 struct DdsBusOptions {
   std::uint32_t domain_id = 0;
   DdsTransport transport = DdsTransport::kSharedMemory;
-  bool ros2_naming = false;  // prefix topic names with "rt/" as ROS 2 does
+  // ROS 2 mode: topics under "rt/", types under rmw's names and keyless
+  // (dds/ros2_wire_type.h), so ROS 2 nodes can read and write them.
+  bool ros2_naming = false;
+  dds::DdsDiscovery discovery;  // unicast peers or a Discovery Server (UDP transport only)
   // DDS Security (off when security.dir is empty). The bus then publishes in
   // the partition named after its identity, which its permissions require,
   // and reads every partition.
@@ -34,6 +39,10 @@ class DdsBus final : public Bus {
 
   std::size_t spin_once(std::chrono::microseconds max_wait) override;
   std::string_view kind() const override { return "dds"; }
+
+  // Peers' endpoints Fast DDS refused to match, one message per topic and
+  // policy (dds/qos_mismatch.h): e.g. a writer that offers XCDR2 only.
+  std::vector<std::string> qos_mismatches() const;
 
   // The name a logical topic has on the wire (with the ROS 2 prefix if asked).
   std::string wire_topic_name(const std::string& topic) const;
