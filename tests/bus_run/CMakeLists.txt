@@ -68,3 +68,8 @@ target_link_libraries(two_namespaces_tests PRIVATE plume_bus_run GTest::gtest_ma
 target_compile_definitions(two_namespaces_tests PRIVATE PLUME_EXE="$<TARGET_FILE:plume>")
 add_dependencies(two_namespaces_tests plume)
 gtest_discover_tests(two_namespaces_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The ROS 2 interface package (idl/plume_msgs) lists every message; it cannot be built here (no ROS 2).
+add_test(NAME RosidlPackageListsEveryIdl
+         COMMAND ${CMAKE_COMMAND} -DPACKAGE_DIR=${PROJECT_SOURCE_DIR}/idl/plume_msgs
+                 -P ${PROJECT_SOURCE_DIR}/idl/cmake/check_rosidl_list.cmake)
