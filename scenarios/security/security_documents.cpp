@@ -28,7 +28,8 @@ std::vector<std::string> published_topics(RoleKind kind) {
   switch (kind) {
     case RoleKind::kWorld:
       return with_ros2_names(
-          {topics::kRunInfo.name, topics::kSensorReading.name, topics::kRunStatus.name, topics::kPlumeSnapshot.name, topics::kClock.name});
+          {topics::kRunInfo.name, topics::kVehicleAssignment.name, topics::kSensorReading.name, topics::kRunStatus.name,
+           topics::kPlumeSnapshot.name, topics::kClock.name});
     case RoleKind::kVehicle:
       return with_ros2_names(
           {topics::kVehicleAnnounce.name, topics::kVehicleState.name, topics::kLcdpEvent.name, topics::kSourceDeclaration.name});

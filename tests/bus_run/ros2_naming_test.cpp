@@ -119,7 +119,7 @@ class RmwReader {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 
-TEST(Ros2Naming, ReadersTypedAsRmwTypesThemMatchAndDecodeTheRun) {
+TEST(Ros2Naming, ReadersTypedAsRmwWouldMatchAndDecodeTheRun) {
   Scenario s = load_scenario_file(PLUME_SOURCE_DIR "/scenarios/paper_table1.json");
   s.mission.t_max_s = 20.0;
   s.mission.spin_up_s = 10.0;
