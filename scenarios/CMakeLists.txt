@@ -30,6 +30,7 @@ add_library(plume_scenarios STATIC
   declarator_registry.cpp
   behavior_registry.cpp
   agent_assembly.cpp
+  external_vehicles.cpp
   single_run.cpp
   results_runs.cpp
   runs_check.cpp

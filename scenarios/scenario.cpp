@@ -17,6 +17,7 @@ std::uint64_t spin_up_steps(const Scenario& s) {
 }
 
 std::vector<std::string> declarator_names(const VehicleSpec& v) {
+  if (v.external) return v.external_declarators;
   std::vector<std::string> names;
   for (const NamedPart& d : v.declarators) names.push_back(d.name);
   return names;
@@ -24,8 +25,19 @@ std::vector<std::string> declarator_names(const VehicleSpec& v) {
 
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& v) {
   std::vector<std::pair<std::string, std::string>> labels;
+  if (v.external) {
+    for (const auto& name : v.external_declarators) labels.emplace_back(name, "external vehicle " + v.id);
+    return labels;
+  }
   for (const NamedPart& d : v.declarators) labels.emplace_back(d.name, declarator_registry().label(d.name, d.params));
   return labels;
+}
+
+std::vector<std::string> external_vehicle_ids(const Scenario& s) {
+  std::vector<std::string> ids;
+  for (const auto& v : s.vehicles)
+    if (v.external) ids.push_back(v.id);
+  return ids;
 }
 
 double swarm_min_separation_m(const Scenario& s) {

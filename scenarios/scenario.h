@@ -45,6 +45,12 @@ struct VehicleSpec {
   bool declarators_listed = false;         // from a "declarators" list
   std::optional<NamedPart> find_plume;     // "behaviors": a replaced layer; none: the built-in
   std::optional<NamedPart> reacquire_plume;
+  // Flown by another program that joins each run over DDS as `id`
+  // (idl/README.md); of `agent` only autopilot.speed_command_max_mps and
+  // avoidance.min_separation_m apply, sent to it on plume/vehicle_assignment.
+  // Its declarators and behaviors are its own: `declarators` stays empty.
+  bool external = false;
+  std::vector<std::string> external_declarators;  // its SourceDeclaration.declarator names (declarator_names)
 };
 
 struct Scenario {
@@ -65,13 +71,17 @@ int steps_per_period(const Scenario& scenario);
 std::uint64_t spin_up_steps(const Scenario& scenario);
 
 // The declarators a vehicle runs, in the order the agent installs them
-// (e.g. "siz_t", "siz_f"); the scorer gives each one line per run.
+// (e.g. "siz_t", "siz_f"), or an external vehicle's declarator_names; the
+// scorer gives each one line per run.
 std::vector<std::string> declarator_names(const VehicleSpec& vehicle);
 // The swarm's separation-loss threshold: the least avoidance.min_separation_m
 // of its vehicles (5 m by default).
 double swarm_min_separation_m(const Scenario& scenario);
 // Their parameters as Table I prints them, e.g. {"siz_f", "ε_F = 6 m, N_min = 6"}.
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& vehicle);
+
+// The ids of the scenario's external vehicles, in scenario order.
+std::vector<std::string> external_vehicle_ids(const Scenario& scenario);
 
 // Where the scorer puts the source, the mean-flow frame and T_max.
 ScoringParams scoring_params(const Scenario& scenario);

@@ -10,6 +10,7 @@
 #include "scenarios/behavior_registry.h"
 #include "scenarios/declarator_registry.h"
 #include "scenarios/embedded_schema.h"
+#include "scenarios/external_vehicles.h"
 #include "scenarios/json_depth.h"
 #include "scenarios/work_limits.h"
 #include "vehicles/vehicle_agent.h"
@@ -209,6 +210,8 @@ Scenario scenario_from_json(json doc, const std::string& source) {
   report(schema.unknown_keys(doc));
   if (doc.contains("vehicles")) check_one_spelling(doc.at("vehicles"), errors, source);
   if (!errors.empty()) throw ScenarioError(errors);
+  report(external_vehicle_problems(doc));  // before defaults fill the groups an external vehicle may not set
+  if (!errors.empty()) throw ScenarioError(errors);
   schema.fill_defaults(doc);
   report(schema.validate(doc));
   if (!errors.empty()) throw ScenarioError(errors);
@@ -230,10 +233,14 @@ Scenario scenario_from_json(json doc, const std::string& source) {
       spec.id = v.at("id").get<std::string>();
       v.at("home_m").get_to(spec.home_m);
       if (v.contains("depth_m")) spec.depth_m = v.at("depth_m").get<double>();
+      spec.external = v.at("external").get<bool>();
+      if (v.contains("declarator_names")) v.at("declarator_names").get_to(spec.external_declarators);
       const json parts = v;
-      for (const char* key : {"id", "home_m", "depth_m", "declarators", "behaviors"}) v.erase(key);
+      for (const char* key : {"id", "home_m", "depth_m", "declarators", "behaviors", "external", "declarator_names"}) {
+        v.erase(key);
+      }
       v.get_to(spec.agent);
-      resolve_parts(parts, where, source, spec, errors);
+      if (!spec.external) resolve_parts(parts, where, source, spec, errors);  // its parts run elsewhere
       s.vehicles.push_back(std::move(spec));
     }
     where = "/mission";
@@ -278,7 +285,8 @@ Scenario scenario_from_json(json doc, const std::string& source) {
                           "expected a point inside the area, found " + doc["vehicles"][i]["home_m"].dump()));
     }
     if (declarator_names(v).empty() && !v.declarators_listed) {  // a list is never empty (schema)
-      errors.push_back(at(source, base, "expected at least one enabled declarator (siz_t or siz_f, or a declarators list), found none"));
+      errors.push_back(at(source, base, v.external ? "expected declarator_names (the external vehicle's declarators), found none"
+                                                   : "expected at least one enabled declarator (siz_t or siz_f, or a declarators list), found none"));
     }
     if (v.agent.autopilot.speed_command_max_mps > v.agent.dynamics.speed_max_mps) {
       errors.push_back(at(source, base + "/autopilot/speed_command_max_mps",
@@ -341,17 +349,26 @@ json scenario_to_json(const Scenario& s) {
   json vehicles = json::array();
   for (const VehicleSpec& v : s.vehicles) {
     json jv = v.agent;
-    if (v.declarators_listed) {
-      jv.erase("siz_t");
-      jv.erase("siz_f");
-      json list = json::array();
-      for (const NamedPart& d : v.declarators) list.push_back({{"name", d.name}, {"params", d.params}});
-      jv["declarators"] = std::move(list);
-    }
-    for (const auto& [layer, part] : {std::pair{"find_plume", &v.find_plume}, std::pair{"reacquire_plume", &v.reacquire_plume}}) {
-      if (!*part) continue;
-      jv.erase(layer);
-      jv["behaviors"][layer] = {{"name", (*part)->name}, {"params", (*part)->params}};
+    if (v.external) {  // written only when set, so native scenarios keep their digest
+      json groups = json::object();
+      for (const char* g : kExternalVehicleGroups) groups[g] = jv.at(g);
+      jv = std::move(groups);  // the only groups an external vehicle may carry (external_vehicles.h)
+      jv["external"] = true;
+      jv["declarator_names"] = v.external_declarators;
+    } else {
+      if (v.declarators_listed) {
+        jv.erase("siz_t");
+        jv.erase("siz_f");
+        json list = json::array();
+        for (const NamedPart& d : v.declarators) list.push_back({{"name", d.name}, {"params", d.params}});
+        jv["declarators"] = std::move(list);
+      }
+      for (const auto& [layer, part] :
+           {std::pair{"find_plume", &v.find_plume}, std::pair{"reacquire_plume", &v.reacquire_plume}}) {
+        if (!*part) continue;
+        jv.erase(layer);
+        jv["behaviors"][layer] = {{"name", (*part)->name}, {"params", (*part)->params}};
+      }
     }
     jv["id"] = v.id;
     jv["home_m"] = v.home_m;
