@@ -18,6 +18,7 @@
 #include "plume_msgs/msg/SensorReadingPubSubTypes.h"
 #include "plume_msgs/msg/SourceDeclarationPubSubTypes.h"
 #include "plume_msgs/msg/VehicleAnnouncePubSubTypes.h"
+#include "plume_msgs/msg/VehicleAssignmentPubSubTypes.h"
 #include "plume_msgs/msg/VehicleStatePubSubTypes.h"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "tests/world/paper_run_info.h"
@@ -58,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   payload.length = static_cast<std::uint32_t>(size - 1);
   const SampleLimits& l = limits();
   using namespace plume::world;
-  switch (which % 9) {
+  switch (which % 10) {
     case 0:
       decode<msg::RunInfoPubSubType, msg::RunInfo>(payload, [&](const msg::RunInfo& s) {
         return check_run_info(s, l.run_id);
@@ -97,6 +98,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 8:  // nobody consumes the clock; decoding alone must be safe
       decode<rosgraph_msgs::msg::ClockPubSubType, rosgraph_msgs::msg::Clock>(
           payload, [](const rosgraph_msgs::msg::Clock&) { return Reason(); });
+      break;
+    case 9:  // read by foreign vehicles only (idl/README.md); decoding alone must be safe
+      decode<msg::VehicleAssignmentPubSubType, msg::VehicleAssignment>(
+          payload, [](const msg::VehicleAssignment&) { return Reason(); });
       break;
   }
   return 0;
