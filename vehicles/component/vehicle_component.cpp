@@ -106,9 +106,18 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
     case components::LockstepFollower::Action::kCompute:
       break;
   }
-  // Round k carries the samples of period k-1, taken at the poses we sent.
+  // Round k carries the samples of period k-1, taken at the poses we sent —
+  // unless rounds were missed, which only a paced (real-time) world lets
+  // happen: then the samples were taken at older poses and are not ours to
+  // absorb, and the vehicle dead-reckons through the missed periods so its
+  // clock is the world's again (a real vehicle does not stop either).
   const auto& in = reading.samples();
-  if (!in.empty()) {
+  const bool in_step = planned_periods_ == reading.period();
+  while (planned_periods_ < reading.period() && !agent_->mission_complete()) {
+    agent_->plan_period(steps_per_period_, dt_s_, poses_.data());
+    ++planned_periods_;
+  }
+  if (in_step && !in.empty()) {
     const std::size_t n = std::min(in.size(), samples_.size());
     for (std::size_t j = 0; j < n; ++j) {
       samples_[j] = {in[j].t_s(), in[j].detected(), in[j].concentration(),
@@ -133,6 +142,7 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
   poses.clear();
   if (!agent_->mission_complete()) {
     agent_->plan_period(steps_per_period_, dt_s_, poses_.data());
+    ++planned_periods_;
     for (const Pose& p : poses_) {
       msg::Pose2D q;
       q.t_s(p.t_s);

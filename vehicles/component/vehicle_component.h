@@ -80,6 +80,8 @@ class VehicleComponent final : public components::Component {
   std::size_t expected_observers_ = 0;
   bool outputs_matched_ = false;
   double dt_s_ = 0.0;
+  // Periods planned so far: period k is in step with the world when this is k.
+  std::uint32_t planned_periods_ = 0;
   components::LockstepFollower follower_;
   bool run_over_ = false;
   std::string end_reason_;
