@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenarios/declarator_registry.h"
+
 namespace plume::scenarios {
 
 int steps_per_period(const Scenario& s) {
@@ -15,30 +17,27 @@ std::uint64_t spin_up_steps(const Scenario& s) {
 }
 
 std::vector<std::string> declarator_names(const VehicleSpec& v) {
+  if (v.external) return v.external_declarators;
   std::vector<std::string> names;
-  if (v.agent.siz_t.enabled) names.emplace_back("siz_t");
-  if (v.agent.siz_f.enabled) names.emplace_back("siz_f");
-  if (v.agent.cooperation.siz_f.enabled) names.emplace_back("swarm_siz_f");
+  for (const NamedPart& d : v.declarators) names.push_back(d.name);
   return names;
 }
 
 std::vector<std::pair<std::string, std::string>> declarator_labels(const VehicleSpec& v) {
   std::vector<std::pair<std::string, std::string>> labels;
-  char buf[96];
-  if (v.agent.siz_t.enabled) {
-    std::snprintf(buf, sizeof buf, "ε_T = %g m, %d LCDPs", v.agent.siz_t.epsilon_m, v.agent.siz_t.lcdp_count);
-    labels.emplace_back("siz_t", buf);
+  if (v.external) {
+    for (const auto& name : v.external_declarators) labels.emplace_back(name, "external vehicle " + v.id);
+    return labels;
   }
-  if (v.agent.siz_f.enabled) {
-    std::snprintf(buf, sizeof buf, "ε_F = %g m, N_min = %d", v.agent.siz_f.epsilon_m, v.agent.siz_f.n_min);
-    labels.emplace_back("siz_f", buf);
-  }
-  if (v.agent.cooperation.siz_f.enabled) {
-    std::snprintf(buf, sizeof buf, "over the swarm's LCDPs, ε_F = %g m, N_min = %d", v.agent.cooperation.siz_f.epsilon_m,
-                  v.agent.cooperation.siz_f.n_min);
-    labels.emplace_back("swarm_siz_f", buf);
-  }
+  for (const NamedPart& d : v.declarators) labels.emplace_back(d.name, declarator_registry().label(d.name, d.params));
   return labels;
+}
+
+std::vector<std::string> external_vehicle_ids(const Scenario& s) {
+  std::vector<std::string> ids;
+  for (const auto& v : s.vehicles)
+    if (v.external) ids.push_back(v.id);
+  return ids;
 }
 
 double swarm_min_separation_m(const Scenario& s) {

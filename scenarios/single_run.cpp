@@ -11,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "scenarios/agent_assembly.h"
 #include "scenarios/closest_approach.h"
+#include "scenarios/external_vehicles.h"
 #include "vehicles/vehicle_agent.h"
 #include "world/instrument.h"
 #include "world/period.h"
@@ -36,7 +38,7 @@ namespace {
 struct Slot {
   Slot(const VehicleSpec& spec, const vehicles::MissionContext& mission, const world::InstrumentParams& instruments,
        std::uint64_t run_seed, const ScoringParams& scoring, int n_steps)
-      : agent(spec.agent, mission),
+      : agent(spec.agent, mission, make_agent_parts(spec)),
         instrument(instruments, world::instrument_seed_for(run_seed, spec.id), spec.depth_m),
         near(scoring.source_m, scoring.success_radius_m),
         poses(static_cast<std::size_t>(n_steps)),
@@ -69,6 +71,7 @@ struct SharedDeclaration {
 
 RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uint64_t run_seed,
                      const RunOptions& options) {
+  refuse_external_vehicles(scenario, "the direct loop");
   world::PlumeModel plume(scenario.world, world::plume_seed_for(run_seed));
   const std::uint64_t spin_steps = spin_up_steps(scenario);
   for (std::uint64_t i = 0; i < spin_steps; ++i) plume.step();

@@ -108,8 +108,6 @@ void validate(const AgentParams& p) {
       {"siz_t.epsilon_m", p.siz_t.epsilon_m, 0.0, 100.0, true},
       {"siz_f.epsilon_m", p.siz_f.epsilon_m, 0.0, 100.0, true},
       {"siz_f.n_min", double(p.siz_f.n_min), 0.0, 1000.0},
-      {"cooperation.siz_f.epsilon_m", p.cooperation.siz_f.epsilon_m, 0.0, 100.0, true},
-      {"cooperation.siz_f.n_min", double(p.cooperation.siz_f.n_min), 0.0, 1000.0},
       {"flow_filter_time_constant_s", p.flow_filter_time_constant_s, 0.0, 10.0},
   };
   for (const Bounded& b : bounds) require(b);

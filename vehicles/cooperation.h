@@ -1,15 +1,14 @@
 #pragma once
 // What a vehicle of a swarm shares and how it cooperates (vehicles/README.md,
-// "Swarm"): the cooperative declarator over the swarm's LCDPs, whether a
-// cooperative declaration ends the search, and the coordinated search.
-#include "vehicles/siz_f.h"
+// "Swarm"): whether a cooperative declaration ends the search, and the
+// coordinated search. The cooperative declarator itself (swarm_siz_f.h) is
+// named in the vehicle's declarators like SIZ_T and SIZ_F.
 
 namespace plume::vehicles {
 
 struct CooperationParams {
-  // SIZ_F over the swarm's LCDPs ("swarm_siz_f"); off by default, so a
-  // single vehicle is unchanged.
-  SizFParams siz_f{false, 6.0, 6};
+  // Both off by default (and then not written to a scenario's canonical
+  // JSON, so its digest is that of a scenario without them).
   // A cooperative declaration — this vehicle's or one a neighbour published —
   // ends this vehicle's search: it returns home without waiting for its own
   // declarators.

@@ -61,7 +61,7 @@ TEST(BusRun, VehicleDepthReachesTheInstrumentOnTheBusAndInTheDirectLoop) {
 }
 
 TEST(BusRun, SwarmOnTheInProcessBusEqualsDirectLoopWithNeighbours) {
-  Scenario s = load_scenario_file(PLUME_SOURCE_DIR "/scenarios/swarm3.json");
+  Scenario s = load_scenario_file(PLUME_SOURCE_DIR "/scenarios/swarm3_coop.json");  // relays LCDPs too
   s.mission.t_max_s = 150.0;
   s.mission.spin_up_s = 20.0;
   RunOptions o;

@@ -96,10 +96,16 @@ TEST(ProcessRun, OneVehicleAcrossProcessesEqualsInProcessBus) {
 // The three share LCDPs and declarations through the world (a cooperative
 // SIZ_F that needs only two LCDPs, whose declaration ends every search).
 TEST(ProcessRun, ThreeVehiclesAcrossProcessesEqualInProcessBus) {
-  const nlohmann::json cooperation = {{"siz_f", {{"enabled", true}, {"n_min", 1}}}, {"declaration_ends_search", true}};
-  const auto vehicles = nlohmann::json::array({{{"id", "auv1"}, {"home_m", {80.0, -30.0}}, {"cooperation", cooperation}},
-                                              {{"id", "auv2"}, {"home_m", {80.0, 30.0}}, {"cooperation", cooperation}},
-                                              {{"id", "auv3"}, {"home_m", {95.0, 0.0}}, {"cooperation", cooperation}}});
+  const nlohmann::json cooperation = {{"declaration_ends_search", true}};
+  const nlohmann::json declarators = nlohmann::json::array(
+      {{{"name", "siz_t"}}, {{"name", "siz_f"}}, {{"name", "swarm_siz_f"}, {"params", {{"n_min", 1}}}}});
+  nlohmann::json vehicles = nlohmann::json::array({{{"id", "auv1"}, {"home_m", {80.0, -30.0}}},
+                                                  {{"id", "auv2"}, {"home_m", {80.0, 30.0}}},
+                                                  {{"id", "auv3"}, {"home_m", {95.0, 0.0}}}});
+  for (auto& v : vehicles) {
+    v["cooperation"] = cooperation;
+    v["declarators"] = declarators;
+  }
   expect_equal_runs(write_scenario("proc3", vehicles, 150.0), 52, 1000, true);
 }
 

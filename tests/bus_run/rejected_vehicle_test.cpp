@@ -220,7 +220,7 @@ class LcdpForger final : public components::Component {
 };
 
 TEST(ForgedLcdps, NeverReachTheSwarm) {
-  Scenario s = load_scenario_file(std::string(PLUME_SOURCE_DIR) + "/scenarios/swarm3.json");
+  Scenario s = load_scenario_file(std::string(PLUME_SOURCE_DIR) + "/scenarios/swarm3_coop.json");
   s.mission.t_max_s = 120.0;
   s.mission.spin_up_s = 20.0;
   const RunResult undisturbed = run_single_inprocess(s, 0, run_seed_for(s, 0), RunOptions{});

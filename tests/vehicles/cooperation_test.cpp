@@ -15,10 +15,16 @@ using testing::run_period;
 
 AgentParams cooperative(bool ends_search) {
   AgentParams p;
-  p.siz_t.enabled = false;
-  p.cooperation.siz_f.enabled = true;
   p.cooperation.declaration_ends_search = ends_search;
   return p;
+}
+
+// SIZ_F on its own LCDPs and the cooperative SIZ_F (paper parameters) beside it.
+AgentParts cooperative_declarators() {
+  AgentParts parts;
+  parts.declarators.push_back(std::make_unique<SizF>(SizFParams{}));
+  parts.declarators.push_back(std::make_unique<SwarmSizF>(SizFParams{}));
+  return parts;
 }
 
 // Seven LCDPs of a neighbour near the source (20, 0), the most up-flow (flow +x) at x = 20.
@@ -35,7 +41,7 @@ const Declaration* find(const VehicleAgent& a, std::string_view name) {
 }
 
 TEST(CooperativeDeclaration, SwarmSizFDeclaresFromNeighboursLcdpsBeforeTheVehicleHasAny) {
-  VehicleAgent a(cooperative(false), paper_mission());
+  VehicleAgent a(cooperative(false), paper_mission(), cooperative_declarators());
   run_period(a, [](const Pose& p) { return quiet_sample(p); });
   add_neighbour_cluster(a);
   EXPECT_EQ(a.swarm_lcdp_queue().size(), 7u);
@@ -51,7 +57,7 @@ TEST(CooperativeDeclaration, SwarmSizFDeclaresFromNeighboursLcdpsBeforeTheVehicl
 }
 
 TEST(CooperativeDeclaration, SixNeighbourLcdpsAreNotEnough) {
-  VehicleAgent a(cooperative(false), paper_mission());
+  VehicleAgent a(cooperative(false), paper_mission(), cooperative_declarators());
   run_period(a, [](const Pose& p) { return quiet_sample(p); });
   for (std::uint32_t i = 0; i < 6; ++i) a.add_swarm_lcdp({1.0 + i, Eigen::Vector2d(20.0 + 0.5 * i, 0.0), 0.0, i, 1});
   run_period(a, [](const Pose& p) { return quiet_sample(p); });
@@ -64,7 +70,7 @@ void leave_home(VehicleAgent& a) {
 }
 
 TEST(CooperativeDeclaration, ItsOwnCooperativeDeclarationEndsTheSearchWhenTheScenarioSaysSo) {
-  VehicleAgent a(cooperative(true), paper_mission());
+  VehicleAgent a(cooperative(true), paper_mission(), cooperative_declarators());
   leave_home(a);
   add_neighbour_cluster(a);
   run_period(a, [](const Pose& p) { return quiet_sample(p); });
@@ -73,7 +79,7 @@ TEST(CooperativeDeclaration, ItsOwnCooperativeDeclarationEndsTheSearchWhenTheSce
 }
 
 TEST(CooperativeDeclaration, ANeighboursCooperativeDeclarationEndsTheSearchOthersDoNot) {
-  VehicleAgent a(cooperative(true), paper_mission());
+  VehicleAgent a(cooperative(true), paper_mission(), cooperative_declarators());
   leave_home(a);
   a.add_swarm_declaration("siz_f");  // a neighbour's own declarator: not the swarm's
   a.add_swarm_declaration("my_own_declarator");
@@ -84,7 +90,7 @@ TEST(CooperativeDeclaration, ANeighboursCooperativeDeclarationEndsTheSearchOther
   EXPECT_EQ(a.mode(), Mode::kReturnHome);
   EXPECT_TRUE(a.declarations().empty());  // it declares nothing itself
 
-  VehicleAgent b(cooperative(false), paper_mission());  // the switch off: it goes on
+  VehicleAgent b(cooperative(false), paper_mission(), cooperative_declarators());  // the switch off: it goes on
   run_period(b, [](const Pose& p) { return quiet_sample(p); });
   b.add_swarm_declaration("swarm_siz_f");
   run_period(b, [](const Pose& p) { return quiet_sample(p); });
@@ -107,7 +113,7 @@ TEST(CooperativeDeclaration, WithoutACooperativeDeclaratorNeighboursLcdpsAreIgno
 // The vehicle's own LCDPs join the swarm queue after the neighbours' that
 // came before them, indices renumbered in arrival order.
 TEST(CooperativeDeclaration, OwnLcdpsJoinTheSwarmQueueInArrivalOrder) {
-  VehicleAgent a(cooperative(false), paper_mission());
+  VehicleAgent a(cooperative(false), paper_mission(), cooperative_declarators());
   a.add_swarm_lcdp({0.5, Eigen::Vector2d(50.0, 10.0), 0.0, 41, 0});  // the neighbour's own index 41
   bool fired = false;
   int periods = 0;

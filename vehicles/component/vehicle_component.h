@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ struct VehicleComponentConfig {
   std::string run_id;  // the RunInfo.run_id to join ("" = whichever run is on the domain)
   Eigen::Vector2d home_m = Eigen::Vector2d::Zero();
   AgentParams agent;
+  // Called once per run for the agent's declarators and replaced layers;
+  // empty: SIZ_T / SIZ_F as `agent` enables them and the built-in behaviors.
+  std::function<AgentParts()> parts;
 };
 
 // Ports (topics: components/topics.h; the wire contract: idl/README.md):
@@ -78,6 +82,8 @@ class VehicleComponent final : public components::Component {
   std::size_t expected_observers_ = 0;
   bool outputs_matched_ = false;
   double dt_s_ = 0.0;
+  // Periods planned so far: period k is in step with the world when this is k.
+  std::uint32_t planned_periods_ = 0;
   components::LockstepFollower follower_;
   bool run_over_ = false;
   std::string end_reason_;
