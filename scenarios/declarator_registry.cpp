@@ -30,6 +30,34 @@ Params params_from(const json& params) {
   return full.get<Params>();
 }
 
+json swarm_siz_f_schema() {
+  json schema = params_schema_of("siz_f");
+  schema["properties"]["min_vehicles"] = {
+      {"title", "Vehicles in the zone"},
+      {"description", "Declares only if the LCDPs in the zone were recorded by at least this many vehicles (1: any)."},
+      {"type", "integer"},
+      {"minimum", 1},
+      {"maximum", vehicles::SwarmSizF::kMaxVehicles},
+      {"default", 1}};
+  schema["properties"]["after_front"] = {
+      {"title", "LCDPs after the front"},
+      {"description", "Declares only if at least this many of the zone's LCDPs arrived after its centre p1, the most up-flow LCDP (0: any): the swarm came back to the front and did not pass it."},
+      {"type", "integer"},
+      {"minimum", 0},
+      {"maximum", 1000},
+      {"default", 0}};
+  return schema;
+}
+
+vehicles::SwarmSizFParams swarm_siz_f_params(const json& p) {
+  vehicles::SwarmSizFParams s;
+  s.epsilon_m = p.at("epsilon_m").get<double>();
+  s.n_min = p.at("n_min").get<int>();
+  s.min_vehicles = p.at("min_vehicles").get<int>();
+  s.after_front = p.at("after_front").get<int>();
+  return s;
+}
+
 DeclaratorRegistry with_built_in_declarators() {
   DeclaratorRegistry r("declarator");
   r.add({"siz_t", params_schema_of("siz_t"), nullptr,
@@ -48,15 +76,18 @@ DeclaratorRegistry with_built_in_declarators() {
            return std::string(buf);
          },
          [](const json& p) { return std::make_unique<vehicles::SizF>(params_from<vehicles::SizFParams>(p)); }});
-  // The cooperative SIZ_F: the same parameters and bounds as siz_f, over the swarm's LCDPs.
-  r.add({"swarm_siz_f", params_schema_of("siz_f"), nullptr,
+  // The cooperative SIZ_F: siz_f's parameters and bounds, and the vehicles the zone must hold.
+  r.add({"swarm_siz_f", swarm_siz_f_schema(), nullptr,
          [](const json& p) {
-           const auto s = params_from<vehicles::SizFParams>(p);
-           char buf[96];
+           const auto s = swarm_siz_f_params(p);
+           char buf[128];
            std::snprintf(buf, sizeof buf, "over the swarm's LCDPs, ε_F = %g m, N_min = %d", s.epsilon_m, s.n_min);
-           return std::string(buf);
+           std::string label = buf;
+           if (s.min_vehicles > 1) label += ", from " + std::to_string(s.min_vehicles) + " vehicles";
+           if (s.after_front > 0) label += ", " + std::to_string(s.after_front) + " after the front";
+           return label;
          },
-         [](const json& p) { return std::make_unique<vehicles::SwarmSizF>(params_from<vehicles::SizFParams>(p)); }});
+         [](const json& p) { return std::make_unique<vehicles::SwarmSizF>(swarm_siz_f_params(p)); }});
   return r;
 }
 

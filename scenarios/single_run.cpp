@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "scenarios/agent_assembly.h"
+#include "vehicles/vehicle_key.h"
 #include "scenarios/closest_approach.h"
 #include "scenarios/external_vehicles.h"
 #include "vehicles/vehicle_agent.h"
@@ -113,6 +114,8 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
   members.reserve(slots.size());
   for (auto& s : slots) s->neighbours_m.reserve(slots.size());
   ClosestApproach closest(slots.size());
+  std::vector<std::uint32_t> vehicle_keys;  // by slot, as the bus components compute them from the id
+  for (const VehicleSpec& spec : scenario.vehicles) vehicle_keys.push_back(vehicles::vehicle_key(spec.id));
   // Published while absorbing the last period (by vehicle id, then order), and this one's.
   std::vector<SharedLcdp> shared_lcdps, next_lcdps;
   std::vector<SharedDeclaration> shared_declarations, next_declarations;
@@ -161,8 +164,12 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
         s.neighbours_m.push_back(period[o].track_m[j]);
       });
 
-      for (const SharedLcdp& l : shared_lcdps)
-        if (l.from != k) s.agent.add_swarm_lcdp(l.lcdp);
+      for (const SharedLcdp& l : shared_lcdps) {
+        if (l.from == k) continue;
+        vehicles::Lcdp from = l.lcdp;
+        from.vehicle_key = vehicle_keys[l.from];
+        s.agent.add_swarm_lcdp(from);
+      }
       for (const SharedDeclaration& d : shared_declarations)
         if (d.from != k) s.agent.add_swarm_declaration(d.declarator);
       s.agent.absorb(s.samples.data(), n_steps);

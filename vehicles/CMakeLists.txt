@@ -7,6 +7,7 @@ add_library(plume_vehicles_core STATIC
   lcdp_queue.cpp
   siz_t.cpp
   siz_f.cpp
+  swarm_siz_f.cpp
   find_plume.cpp
   maintain_plume.cpp
   reacquire_plume.cpp

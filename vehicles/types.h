@@ -41,6 +41,10 @@ struct Lcdp {
   // Where the Maintain-Plume episode that ended here began: 0 in Find-Plume,
   // 1..3 on that cloverleaf leaf (a re-contact during Reacquire-Plume).
   std::uint8_t contact_leaf = 0;
+  // Who recorded it, in a swarm queue: 0 this vehicle, else the publishing
+  // vehicle's vehicle_key(id) (vehicles/vehicle_key.h), so a cooperative
+  // declarator can count distinct vehicles.
+  std::uint32_t vehicle_key = 0;
 };
 
 // A source declaration. declarator names a static string (the declarator's

@@ -5,6 +5,7 @@
 
 #include "tests/vehicles/agent_driver.h"
 #include "vehicles/swarm_siz_f.h"
+#include "vehicles/vehicle_key.h"
 
 namespace plume::vehicles {
 namespace {
@@ -23,7 +24,7 @@ AgentParams cooperative(bool ends_search) {
 AgentParts cooperative_declarators() {
   AgentParts parts;
   parts.declarators.push_back(std::make_unique<SizF>(SizFParams{}));
-  parts.declarators.push_back(std::make_unique<SwarmSizF>(SizFParams{}));
+  parts.declarators.push_back(std::make_unique<SwarmSizF>(SwarmSizFParams{}));
   return parts;
 }
 
@@ -133,8 +134,41 @@ TEST(CooperativeDeclaration, OwnLcdpsJoinTheSwarmQueueInArrivalOrder) {
   EXPECT_EQ(swarm[1].index, 1u);
 }
 
+// min_vehicles: a zone one vehicle filled alone is not enough.
+TEST(CooperativeDeclaration, AZoneFromOneVehicleIsRefusedWhenTwoAreAsked) {
+  LcdpQueue q(64, false);
+  const std::uint32_t auv2 = vehicle_key("auv2"), auv3 = vehicle_key("auv3");
+  for (std::uint32_t i = 0; i < 7; ++i) {
+    Lcdp l{1.0 + i, Eigen::Vector2d(20.0 + 0.5 * i, 0.0), 0.0, i, 1};
+    l.vehicle_key = auv2;
+    q.push(l);
+  }
+  q.set_flow_direction(0.0);
+  SwarmSizFParams two;
+  two.min_vehicles = 2;
+  EXPECT_TRUE(SwarmSizF(SwarmSizFParams{}).evaluate(q));  // any vehicle: 7 > N_min 6
+  EXPECT_FALSE(SwarmSizF(two).evaluate(q));
+  // One LCDP of another vehicle inside the zone, one outside it.
+  Lcdp far{9.0, Eigen::Vector2d(40.0, 0.0), 0.0, 7, 1};
+  far.vehicle_key = auv3;
+  q.push(far);
+  q.set_flow_direction(0.0);
+  EXPECT_FALSE(SwarmSizF(two).evaluate(q));
+  Lcdp near{10.0, Eigen::Vector2d(22.0, 1.0), 0.0, 8, 1};  // this vehicle's own (key 0)
+  q.push(near);
+  q.set_flow_direction(0.0);
+  const auto d = SwarmSizF(two).evaluate(q);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->p_m, Eigen::Vector2d(20.0, 0.0));
+  EXPECT_EQ(d->lcdps_used, 8u);
+  two.min_vehicles = 3;
+  EXPECT_FALSE(SwarmSizF(two).evaluate(q));
+  EXPECT_NE(auv2, auv3);
+  EXPECT_NE(vehicle_key(""), 0u);
+}
+
 TEST(CooperativeDeclaration, TheSwarmDeclaratorReadsTheSwarmQueueUnderItsOwnName) {
-  const SwarmSizF d(SizFParams{true, 6.0, 6});
+  const SwarmSizF d(SwarmSizFParams{});
   EXPECT_EQ(d.name(), "swarm_siz_f");
   EXPECT_TRUE(d.reads_swarm_lcdps());
   EXPECT_FALSE(SizF(SizFParams{}).reads_swarm_lcdps());

@@ -5,6 +5,7 @@
 
 #include "components/run_phase.h"
 #include "components/topics.h"
+#include "vehicles/vehicle_key.h"
 
 namespace plume::vehicles {
 
@@ -111,7 +112,7 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
   for (const auto& e : reading.swarm_lcdps()) {
     if (e.vehicle_id() == config_.id.c_str()) continue;
     agent_->add_swarm_lcdp({e.t_s(), Eigen::Vector2d(e.x_m(), e.y_m()), e.flow_direction_rad(), e.index(),
-                            e.contact_leaf()});
+                            e.contact_leaf(), vehicles::vehicle_key(e.vehicle_id().c_str())});
   }
   for (const auto& d : reading.swarm_declarations()) {
     if (d.vehicle_id() != config_.id.c_str()) agent_->add_swarm_declaration(d.declarator().to_string());
