@@ -4,6 +4,7 @@
 
 add_library(plume_world_core STATIC
   random.cpp
+  normal_stream.cpp
   plume_params.cpp
   flow_field.cpp
   filaments.cpp

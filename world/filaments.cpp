@@ -20,6 +20,7 @@ Filaments::Filaments(const FilamentParams& params, const Area& area, const Eigen
       source_m_(source_m),
       source_depth_m_(source_depth_m),
       rng_(seed),
+      noise_rng_(derive_seed(seed, "filament noise")),
       kernel_scale_(params.q_molecules / std::sqrt(8.0 * kPi * kPi * kPi) * kPerM3ToPerCm3),
       x_(params.max_filaments),
       y_(params.max_filaments),
@@ -48,7 +49,7 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   // Locals, so that the stores below cannot be taken for writes to them.
   const GridSampler grid = flow.sampler();
   const Area area = area_;
-  rng_.fill_normal(noise_.data(), draws * count_);
+  noise_rng_.fill(noise_.data(), draws * count_);
   // Fast path: move every filament at once. Up to the first that left, that is
   // exactly the loop below (filament i takes noise draws i); from there on the
   // loop's swap-remove order decides which filament takes which draws, so the

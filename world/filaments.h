@@ -9,6 +9,7 @@
 #include "world/area.h"
 #include "world/flow_field.h"
 #include "world/plume_params.h"
+#include "world/normal_stream.h"
 #include "world/random.h"
 
 namespace plume::world {
@@ -68,7 +69,8 @@ class Filaments {
   Area area_;
   Eigen::Vector2d source_m_;
   double source_depth_m_;
-  Rng rng_;
+  Rng rng_;              // release times
+  NormalStream noise_rng_;  // the filaments' Euler-Maruyama noise
   double kernel_scale_;  // Q / (8 pi^3)^(1/2), converted to molecules/cm^3 for R in m
   double cutoff_sq_;     // c^2
   double next_release_s_;

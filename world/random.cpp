@@ -24,10 +24,11 @@ std::uint64_t fnv1a64(std::string_view text) {
 }
 
 constexpr int kLayers = detail::Ziggurat::kLayers;
-// Doornik 2005, "An improved ziggurat method to generate normal random
-// samples": 128 layers, R and V for that layer count.
-constexpr double kZigR = 3.442619855899;
-constexpr double kZigV = 9.91256303526217e-3;
+// R (the base strip's edge) and V (each layer's area, the strip's including
+// its tail, for f(x) = exp(-x^2/2)) for 256 layers: Marsaglia & Tsang 2000,
+// "The ziggurat method for generating random variables", section 4.
+constexpr double kZigR = 3.6541528853610088;
+constexpr double kZigV = 4.92867323399e-3;
 
 detail::Ziggurat make_ziggurat() {
   detail::Ziggurat t{};
@@ -40,6 +41,7 @@ detail::Ziggurat make_ziggurat() {
     f = std::exp(-0.5 * t.x[i] * t.x[i]);
   }
   for (int i = 0; i < kLayers; ++i) t.ratio[i] = t.x[i + 1] / t.x[i];
+  for (int i = 0; i <= kLayers; ++i) t.f[i] = std::exp(-0.5 * t.x[i] * t.x[i]);
   return t;
 }
 
@@ -66,7 +68,7 @@ Rng::Rng(std::uint64_t seed) : zig_(&detail::ziggurat()) {
   }
 }
 
-double Rng::normal_slow(double u, int layer) {
+double Rng::normal_rejected(double u, int layer) {
   const detail::Ziggurat& t = *zig_;
   for (;;) {
     if (layer == 0) {
@@ -80,52 +82,15 @@ double Rng::normal_slow(double u, int layer) {
       } while (-2.0 * y < x * x);
       return u < 0.0 ? x - kZigR : kZigR - x;
     }
+    // The wedge of layer i: accept x when a uniform height between f(x_i)
+    // and f(x_{i+1}) falls under the density.
     const double x = u * t.x[layer];
-    const double f0 = std::exp(-0.5 * (t.x[layer] * t.x[layer] - x * x));
-    const double f1 = std::exp(-0.5 * (t.x[layer + 1] * t.x[layer + 1] - x * x));
-    if (f1 + uniform01() * (f0 - f1) < 1.0) return x;
+    if (t.f[layer] + uniform01() * (t.f[layer + 1] - t.f[layer]) < std::exp(-0.5 * x * x)) return x;
     const std::uint64_t bits = next_u64();
     layer = static_cast<int>(bits & (kLayers - 1));
     u = signed_unit(bits);
     if (std::fabs(u) < t.ratio[layer]) return u * t.x[layer];
   }
-}
-
-void Rng::fill_normal(double* out, std::size_t n) {
-  const detail::Ziggurat& t = *zig_;
-  std::uint64_t s0 = s_[0], s1 = s_[1], s2 = s_[2], s3 = s_[3];
-  std::size_t k = 0;
-  while (k + 1 < n) {
-    // next_u64(), on locals.
-    const std::uint64_t bits = rotl(s1 * 5, 7) * 9;
-    const std::uint64_t shifted = s1 << 17;
-    s2 ^= s0;
-    s3 ^= s1;
-    s1 ^= s2;
-    s0 ^= s3;
-    s2 ^= shifted;
-    s3 = rotl(s3, 45);
-    // Two ziggurat candidates per draw, one per 32-bit half: bits 0-6 pick
-    // the layer, bits 8-31 a uniform on [-1, 1) with 2^-23 resolution.
-    for (int half = 0; half < 2; ++half) {
-      const auto h = static_cast<std::uint32_t>(bits >> (32 * half));
-      const int layer = static_cast<int>(h & (kLayers - 1));
-      const double u = static_cast<double>(static_cast<std::int32_t>(h >> 8) - (std::int32_t{1} << 23)) * 0x1.0p-23;
-      if (std::fabs(u) < t.ratio[layer]) {
-        out[k++] = u * t.x[layer];
-      } else {
-        // Rare (about 1 %): finish this sample at full precision.
-        s_ = {s0, s1, s2, s3};
-        out[k++] = normal_slow(u, layer);
-        s0 = s_[0];
-        s1 = s_[1];
-        s2 = s_[2];
-        s3 = s_[3];
-      }
-    }
-  }
-  s_ = {s0, s1, s2, s3};
-  if (k < n) out[k] = normal();
 }
 
 double Rng::exponential(double rate) { return -std::log(1.0 - uniform01()) / rate; }

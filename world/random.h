@@ -11,11 +11,13 @@ namespace plume::world {
 namespace detail {
 // Ziggurat tables for N(0, 1) (random.cpp): x[0] is the width of the base
 // strip (area V including the tail), x[1] = R, x[kLayers] = 0; ratio[i] =
-// x[i+1] / x[i] is layer i's fast-acceptance bound.
+// x[i+1] / x[i] is layer i's fast-acceptance bound; f[i] = exp(-x[i]^2 / 2)
+// (f[kLayers] = 1) bounds layer i's wedge.
 struct Ziggurat {
-  static constexpr int kLayers = 128;
+  static constexpr int kLayers = 256;
   double x[kLayers + 1];
   double ratio[kLayers];
+  double f[kLayers + 1];
 };
 const Ziggurat& ziggurat();
 }  // namespace detail
@@ -52,24 +54,27 @@ class Rng {
   // Uniform on [0, 1), 53 random bits.
   double uniform01() { return static_cast<double>(static_cast<std::int64_t>(next_u64() >> 11)) * 0x1.0p-53; }
 
-  // Standard normal N(0, 1): 128-layer ziggurat (Marsaglia & Tsang 2000, with
-  // Doornik's 2005 double-precision variant); one 64-bit draw on the fast path.
+  // Standard normal N(0, 1): 256-layer ziggurat (Marsaglia & Tsang 2000, with
+  // Doornik's 2005 double-precision variant: the uniform's 53 bits apart from
+  // the layer's 8); one 64-bit draw on the fast path (98.5 % of draws).
   double normal() {
     const std::uint64_t bits = next_u64();
     const int layer = static_cast<int>(bits & (detail::Ziggurat::kLayers - 1));
     const double u = signed_unit(bits);  // [-1, 1)
     if (std::fabs(u) < zig_->ratio[layer]) return u * zig_->x[layer];
-    return normal_slow(u, layer);
+    return normal_rejected(u, layer);
   }
 
-  // Fills out[0..n) with N(0, 1) draws, faster than n calls of normal(): the
-  // state stays in registers and each 64-bit draw feeds two ziggurat
-  // candidates (7 layer bits and a 24-bit uniform each; rejected candidates
-  // finish at full precision). A different stream from normal()'s.
-  void fill_normal(double* out, std::size_t n);
+  // Finishes a ziggurat candidate (u in [-1, 1), its layer) that missed the
+  // fast-acceptance bound, with draws from this generator: the wedge test or
+  // the tail, then fresh candidates until one is accepted.
+  double normal_rejected(double u, int layer);
 
   // Exponential with the given rate (> 0), mean 1/rate.
   double exponential(double rate);
+
+  // The four state words (to start a stream side by side with this one's seeding).
+  const std::array<std::uint64_t, 4>& state() const { return s_; }
 
   bool operator==(const Rng& other) const { return s_ == other.s_; }
   bool operator!=(const Rng& other) const { return !(*this == other); }
@@ -81,8 +86,6 @@ class Rng {
   static double signed_unit(std::uint64_t bits) {
     return static_cast<double>(static_cast<std::int64_t>(bits >> 11) - (std::int64_t{1} << 52)) * 0x1.0p-52;
   }
-  double normal_slow(double u, int layer);
-
   std::array<std::uint64_t, 4> s_{};
   const detail::Ziggurat* zig_;
 };

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "world/normal_stream.h"
 #include "world/plume_model.h"
 
 namespace {
@@ -80,15 +81,18 @@ void BM_RngNormal(benchmark::State& state) {
   benchmark::DoNotOptimize(sink);
 }
 BENCHMARK(BM_RngNormal);
-void BM_RngFillNormal800(benchmark::State& state) {
-  plume::world::Rng rng(3);
-  std::vector<double> out(800);
+// The filaments' draws: 3 per filament per step, ~1200 at the paper profile.
+void BM_NormalStream1200(benchmark::State& state) {
+  plume::world::NormalStream normals(3);
+  std::vector<double> out(1200);
   for (auto _ : state) {
-    rng.fill_normal(out.data(), out.size());
+    normals.fill(out.data(), out.size());
     benchmark::DoNotOptimize(out.data());
   }
+  state.counters["time_per_draw"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * out.size()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_RngFillNormal800);
+BENCHMARK(BM_NormalStream1200);
 void BM_RngU64(benchmark::State& state) {
   plume::world::Rng rng(3);
   std::uint64_t sink = 0;

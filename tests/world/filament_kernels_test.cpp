@@ -32,7 +32,7 @@ Cloud random_cloud(std::size_t n, std::size_t draws, const Area& a, std::uint64_
     c.r_sq.push_back(0.001 + 0.04 * rng.uniform01());
   }
   c.dw.resize(draws * n);
-  rng.fill_normal(c.dw.data(), c.dw.size());
+  for (double& w : c.dw) w = rng.normal();
   return c;
 }
 

@@ -34,9 +34,11 @@ TEST(Instrument, ReadsThePlumeAtItsOwnDepth) {
   Instrument deeper(InstrumentParams{}, 1, p.source_depth_m + 0.7);
   Instrument far_below(InstrumentParams{}, 1, p.source_depth_m + 20.0);
   int detections = 0;
-  for (int k = 0; k < 2000; ++k) {
+  // 60 s along the centreline, 22 to 40 m downstream: long enough to meet the
+  // meandering plume (20 s were not, for some seeds).
+  for (int k = 0; k < 6000; ++k) {
     model.step();
-    const Eigen::Vector2d at(22.0 + 0.01 * k, 0.0);
+    const Eigen::Vector2d at(22.0 + 0.003 * k, 0.0);
     const InstrumentReading r = at_source.sample(model, at);
     EXPECT_EQ(r.concentration, model.concentration(at, p.source_depth_m));
     EXPECT_EQ(same.sample(model, at).concentration, r.concentration);

@@ -159,10 +159,13 @@ TEST_F(Centreline, ThreeDimensionalPlumeIsAsIntermittentAsPompys) {
   // pompy (Farrell et al. 2002, model_z_disp=True), the same set-up: 0.023 of
   // the steps above threshold at 20 m, 0.016 at 50 m, 90 encounters (issue 17).
   // Our flow grid is upwinded and bilinear where pompy's is central and
-  // spline-interpolated, and one 600 s run of a 50 s-correlated meander
-  // scatters by about a third, so the band is a factor of 2.5 about pompy's
-  // figures; the flat plume (0.11 at 20 m) lies far outside it.
-  expect_within_factor(three_d_, {0.023, 0.016, 90.0, {}}, 2.5);
+  // spline-interpolated. Ours over 30 seeds (100-129, plume_stats): 0.0435 ±
+  // 0.0022 at 20 m, 0.0326 ± 0.0016 at 50 m (mean ± its standard error), about
+  // twice pompy's one run; the mean of 3 seeds scatters by ± 0.007 / 0.005 (one
+  // standard deviation), so a band of a factor of 3 about pompy's figures
+  // leaves ours 3 of those inside it, while the flat plume (0.086-0.125 at
+  // 20 m, 0.074-0.090 at 50 m) lies outside it.
+  expect_within_factor(three_d_, {0.023, 0.016, 90.0, {}}, 3.0);
 }
 
 TEST_F(Centreline, FlatPlumeIsAsIntermittentAsPompysFlatOne) {

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#include "world/normal_stream.h"
 
 namespace plume::world {
 namespace {
@@ -52,13 +55,13 @@ TEST(Rng, NormalHasStandardMomentsAndTails) {
     s2 += z * z;
     s4 += z * z * z * z;
     beyond_3 += std::fabs(z) > 3.0;
-    beyond_r += std::fabs(z) > 3.442619855899;  // the ziggurat's tail
+    beyond_r += std::fabs(z) > 3.6541528853610088;  // the ziggurat's tail
   }
   EXPECT_NEAR(s1 / n, 0.0, 0.003);        // std of the mean 7e-4
   EXPECT_NEAR(s2 / n, 1.0, 0.004);        // std 1e-3
   EXPECT_NEAR(s4 / n, 3.0, 0.04);         // kurtosis of a normal, std ~7e-3
   EXPECT_NEAR(beyond_3 / double(n), 2.6998e-3, 2.0e-4);  // 2(1 - Phi(3)), std 3.7e-5
-  EXPECT_NEAR(beyond_r / double(n), 5.76e-4, 6.0e-5);    // 2(1 - Phi(R)), std 1.7e-5
+  EXPECT_NEAR(beyond_r / double(n), 2.581e-4, 5.0e-5);   // 2(1 - Phi(R)), std 1.1e-5
 }
 
 TEST(Rng, ExponentialHasMeanOneOverRate) {
@@ -91,26 +94,92 @@ TEST(DeriveSeed, ChildrenDifferByIndexLabelAndParent) {
 namespace plume::world {
 namespace {
 
-TEST(Rng, FillNormalHasStandardMomentsAndTails) {
-  Rng rng(77);
-  std::vector<double> z(2000001);  // odd: the last one takes the single path
-  rng.fill_normal(z.data(), z.size());
+// Moments and the tail share of a long stream of draws, with bounds of about
+// 4 standard errors for 2e6 draws.
+void expect_standard_normal(const std::vector<double>& z) {
   const double n = static_cast<double>(z.size());
   double s1 = 0.0, s2 = 0.0, s4 = 0.0, lag = 0.0;
-  int beyond_3 = 0;
+  int beyond_3 = 0, beyond_4 = 0;
   for (std::size_t i = 0; i < z.size(); ++i) {
     s1 += z[i];
     s2 += z[i] * z[i];
     s4 += z[i] * z[i] * z[i] * z[i];
     beyond_3 += std::fabs(z[i]) > 3.0;
+    beyond_4 += std::fabs(z[i]) > 4.0;  // only the tail algorithm reaches beyond R = 3.65
     if (i > 0) lag += z[i] * z[i - 1];
   }
   EXPECT_NEAR(s1 / n, 0.0, 0.003);
   EXPECT_NEAR(s2 / n, 1.0, 0.004);
   EXPECT_NEAR(s4 / n, 3.0, 0.04);
   EXPECT_NEAR(beyond_3 / n, 2.6998e-3, 2.0e-4);
-  // The two halves of a draw are independent: no lag-1 correlation.
+  EXPECT_NEAR(beyond_4 / n, 6.334e-5, 2.5e-5);
+  // Neighbouring draws (the two halves of a word, neighbouring lanes) are independent.
   EXPECT_NEAR(lag / n, 0.0, 0.003);
+}
+
+TEST(NormalStream, HasStandardMomentsAndTails) {
+  NormalStream normals(77);
+  std::vector<double> z(2000001);  // not a multiple of a block
+  normals.fill(z.data(), z.size());
+  expect_standard_normal(z);
+}
+
+TEST(NormalStream, HistogramFollowsTheDensityInEveryLayer) {
+  // Bins of 0.1 over [-4, 4]: each within 5 standard errors of the exact
+  // probability, so a wrong layer width or wedge test shows.
+  NormalStream normals(5);
+  std::vector<double> z(4000000);
+  normals.fill(z.data(), z.size());
+  constexpr int kBins = 80;
+  std::vector<int> count(kBins, 0);
+  for (const double v : z)
+    if (v >= -4.0 && v < 4.0) ++count[static_cast<int>((v + 4.0) / 0.1)];
+  const double n = static_cast<double>(z.size());
+  for (int b = 0; b < kBins; ++b) {
+    const double lo = -4.0 + 0.1 * b;
+    const double p = 0.5 * (std::erfc(-(lo + 0.1) / std::sqrt(2.0)) - std::erfc(-lo / std::sqrt(2.0)));
+    const double se = std::sqrt(n * p * (1.0 - p));
+    EXPECT_NEAR(count[b], n * p, 5.0 * se + 1.0) << "bin starting at " << lo;
+  }
+}
+
+TEST(NormalStream, LanesAreTheScalarGeneratorsOfTheirSeeds) {
+  std::array<std::array<std::uint64_t, 4>, 4> lanes{};
+  std::array<Rng, 4> scalar{Rng(derive_seed(9, std::uint64_t{0})), Rng(derive_seed(9, std::uint64_t{1})),
+                            Rng(derive_seed(9, std::uint64_t{2})), Rng(derive_seed(9, std::uint64_t{3}))};
+  for (std::size_t l = 0; l < 4; ++l)
+    for (std::size_t w = 0; w < 4; ++w) lanes[w][l] = scalar[l].state()[w];
+  for (const bool avx2 : {false, true}) {
+    if (avx2 && !detail::has_avx2()) continue;
+    auto a = lanes;
+    std::array<Rng, 4> s = scalar;
+    std::vector<std::uint64_t> words(4 * 37);
+    detail::xoshiro_lanes(a, words.data(), 37, avx2);
+    for (std::size_t j = 0; j < 37; ++j)
+      for (std::size_t l = 0; l < 4; ++l)
+        ASSERT_EQ(words[4 * j + l], s[l].next_u64()) << "avx2 " << avx2 << " block " << j << " lane " << l;
+  }
+}
+
+TEST(NormalStream, SameSeedSameDrawsOtherSeedOthers) {
+  NormalStream a(11), b(11), c(12);
+  std::vector<double> za(1213), zb(1213), zc(1213);
+  a.fill(za.data(), za.size());
+  b.fill(zb.data(), zb.size());
+  c.fill(zc.data(), zc.size());
+  EXPECT_EQ(za, zb);
+  EXPECT_NE(za, zc);
+  EXPECT_TRUE(a == b);
+}
+
+TEST(Ziggurat, TheTopLayerClosesAtZero) {
+  // The layers' recursion with Marsaglia & Tsang's R and V must end at the
+  // mode: the top layer's area V / x_255 + f(x_255) reaches f(0) = 1.
+  const auto& t = detail::ziggurat();
+  const int top = detail::Ziggurat::kLayers - 1;
+  const double area = t.x[1] * t.f[1] + std::sqrt(M_PI / 2.0) * std::erfc(t.x[1] / std::sqrt(2.0));
+  EXPECT_NEAR(area / t.x[top] + t.f[top], 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(t.f[detail::Ziggurat::kLayers], 1.0);
 }
 
 }  // namespace
