@@ -10,6 +10,7 @@ add_executable(scenarios_tests
   results_summary_test.cpp
   scenario_loader_test.cpp
   named_parts_test.cpp
+  unset_settings_test.cpp
   schema_bounds_test.cpp
   batch_runner_test.cpp
   paper_table1_test.cpp
