@@ -98,7 +98,7 @@ TEST(ProcessRun, OneVehicleAcrossProcessesEqualsInProcessBus) {
 TEST(ProcessRun, ThreeVehiclesAcrossProcessesEqualInProcessBus) {
   const nlohmann::json cooperation = {{"declaration_ends_search", true}};
   const nlohmann::json declarators = nlohmann::json::array(
-      {{{"name", "siz_t"}}, {{"name", "siz_f"}}, {{"name", "swarm_siz_f"}, {"params", {{"n_min", 1}, {"min_vehicles", 2}}}}});
+      {{{"name", "siz_t"}}, {{"name", "siz_f"}}, {{"name", "swarm_siz_f"}, {"params", {{"n_min", 1}}}}});
   nlohmann::json vehicles = nlohmann::json::array({{{"id", "auv1"}, {"home_m", {80.0, -30.0}}},
                                                   {{"id", "auv2"}, {"home_m", {80.0, 30.0}}},
                                                   {{"id", "auv3"}, {"home_m", {95.0, 0.0}}}});
