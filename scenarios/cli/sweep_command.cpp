@@ -121,7 +121,9 @@ int sweep_command(const SweepArgs& a, const RunFunctionFactory& bus, const After
       o.out_dir = point_dir;
       o.progress = a.quiet ? Progress::Style::kOff : Progress::Style::kAuto;
       o.folder_lock = std::make_shared<FolderLock>(point_dir, "plume sweep");
-      const RunFunction point_run = bus(BusRunSetup{point_dir, 100, ""});
+      BusRunSetup setup;  // a sweep's points run with the bus defaults (no security, local discovery)
+      setup.results_dir = point_dir;
+      const RunFunction point_run = bus(setup);
       const BatchResult r = run_batch(scenarios[i], o, point_run);
       if (r.runs_resumed) std::printf("  resumed %u completed runs, ran %u\n", r.runs_resumed, r.runs_executed);
       if (after_point) after_point(point_dir);

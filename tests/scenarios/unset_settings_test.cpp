@@ -33,7 +33,7 @@ TEST(SwarmSettings, ShippedScenariosKeepTheirDigest) {
 
 json one_vehicle(const json& extra) {
   json v = {{"id", "auv1"}};
-  v.update(extra);
+  if (extra.is_object()) v.update(extra);
   return {{"name", "x"}, {"vehicles", json::array({v})}};
 }
 
