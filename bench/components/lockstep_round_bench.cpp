@@ -3,6 +3,8 @@
 // two processes over Fast DDS shared memory, without and with DDS Security
 // (authenticated, access-controlled, payloads AES-GCM encrypted or signed).
 //   build/bin/bench_components --benchmark_filter=Lockstep
+// A DDS variant whose peer does not come up fails with the reason
+// (SkipWithError) after 30 s instead of hanging.
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +16,8 @@
 
 #include "components/dds/dds_bus.h"
 #include "components/inprocess_bus.h"
+#include "components/topics.h"
+#include "plume_msgs/msg/RunStatus.h"
 #include "scenarios/security/key_maker.h"
 #include "tests/components/child_process.h"
 #include "tests/components/ticker_echo.h"
@@ -59,10 +63,38 @@ std::string bench_keys(bool encrypt) {
   return dir.string();
 }
 
+// A fresh domain for every call of a DDS benchmark. A peer killed on a
+// domain stays registered as a listener of that domain's shared-memory
+// ports; the next participant to open them finds them dead, unlinks and
+// recreates them, while this process keeps writing into the unlinked ones:
+// the new peer then hears this process's discovery but none of its data
+// (answers never came and the warm-up hung from the second call on).
+std::uint32_t next_bench_domain() {
+  static std::uint32_t calls = 0;
+  return pc::testing::test_domain_id(31 + calls++);
+}
+
+constexpr std::uint32_t kWarmupRounds = 50;
+constexpr auto kWarmupLimit = std::chrono::seconds(30);
+constexpr auto kRoundLimit = std::chrono::seconds(5);
+
+// The peer is ended as a run ends (RunStatus finished), so it deletes its
+// participant; killed only if it does not exit within 3 s.
+void end_peer(pc::DdsBus& bus, pc::testing::ChildProcess& peer) {
+  auto status_out = bus.advertise(pc::topics::kRunStatus);
+  plume_msgs::msg::RunStatus status;
+  status.run_id("bench");
+  status.phase(plume_msgs::msg::RunStatus_Constants::PHASE_FINISHED);
+  status_out.publish(status);
+  const auto give_up = pc::Component::Clock::now() + std::chrono::seconds(3);
+  while (peer.poll() < 0 && pc::Component::Clock::now() < give_up) bus.spin_once(std::chrono::microseconds(10000));
+  if (peer.poll() < 0) peer.kill_hard();
+}
+
 // security: 0 none, 1 payload signed, 2 payload encrypted.
-void lockstep_round_dds(benchmark::State& state, int security, std::uint32_t domain_offset) {
+void lockstep_round_dds(benchmark::State& state, int security) {
   pc::DdsBusOptions options;
-  options.domain_id = pc::testing::test_domain_id(domain_offset);
+  options.domain_id = next_bench_domain();
   std::vector<std::string> peer_argv{PLUME_LOCKSTEP_PEER, std::to_string(options.domain_id), "peer"};
   if (security > 0) {
     const std::string keys = bench_keys(security == 2);
@@ -72,29 +104,55 @@ void lockstep_round_dds(benchmark::State& state, int security, std::uint32_t dom
   pc::DdsBus bus(options);
   pc::testing::Ticker ticker(bus, bench_options(static_cast<std::uint32_t>(state.range(0))));
   pc::testing::ChildProcess peer(peer_argv);
-  // Warm up: discovery and the first rounds.
-  while (ticker.rounds_completed() < 50) {
-    ticker.step(pc::Component::Clock::now());
+  // Warm up: discovery (and authentication) and the first rounds, bounded.
+  const auto warmup_started = pc::Component::Clock::now();
+  while (ticker.rounds_completed() < kWarmupRounds) {
+    const auto now = pc::Component::Clock::now();
+    if (now - warmup_started > kWarmupLimit || ticker.finished() || peer.poll() >= 0) {
+      const std::string why =
+          peer.poll() >= 0 ? "the peer exited with status " + std::to_string(peer.poll())
+          : ticker.master().live().empty() && ticker.rounds_completed() == 0
+              ? "the peer never announced itself (discovery" + std::string(security ? " or authentication" : "") +
+                    " did not complete)"
+              : "the peer stopped answering (" + std::to_string(ticker.rounds_completed()) + " rounds completed)";
+      state.SkipWithError(("warm-up of " + std::to_string(kWarmupRounds) + " rounds on DDS domain " +
+                           std::to_string(options.domain_id) + " did not complete within " +
+                           std::to_string(kWarmupLimit.count()) + " s: " + why)
+                              .c_str());
+      end_peer(bus, peer);
+      return;
+    }
+    ticker.step(now);
     bus.spin_once(std::chrono::microseconds(1000));
   }
   for (auto _ : state) {
     const auto target = ticker.rounds_completed() + 1;
+    const auto round_started = pc::Component::Clock::now();
     while (ticker.rounds_completed() < target) {
       bus.spin_once(std::chrono::microseconds(1000));
-      ticker.step(pc::Component::Clock::now());
+      const auto now = pc::Component::Clock::now();
+      ticker.step(now);
+      if (now - round_started > kRoundLimit || ticker.finished()) break;
+    }
+    if (ticker.rounds_completed() < target) {
+      state.SkipWithError(("round " + std::to_string(target) + " on DDS domain " + std::to_string(options.domain_id) +
+                           " not answered within " + std::to_string(kRoundLimit.count()) + " s")
+                              .c_str());
+      break;
     }
   }
   state.counters["rounds"] = ticker.rounds_completed();
   state.counters["samples_per_round"] = static_cast<double>(state.range(0));
-  state.counters["peer_pid"] = peer.pid();
-  peer.kill_hard();
+  end_peer(bus, peer);
 }
-void BM_LockstepRoundDdsTwoProcesses(benchmark::State& state) { lockstep_round_dds(state, 0, 31); }
-void BM_LockstepRoundDdsTwoProcessesSecureSigned(benchmark::State& state) { lockstep_round_dds(state, 1, 33); }
-void BM_LockstepRoundDdsTwoProcessesSecureEncrypted(benchmark::State& state) { lockstep_round_dds(state, 2, 35); }
-BENCHMARK(BM_LockstepRoundDdsTwoProcesses)->Arg(1)->Arg(10)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_LockstepRoundDdsTwoProcessesSecureSigned)->Arg(1)->Arg(10)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_LockstepRoundDdsTwoProcessesSecureEncrypted)->Arg(1)->Arg(10)->UseRealTime()->MinTime(2.0);
+void BM_LockstepRoundDdsTwoProcesses(benchmark::State& state) { lockstep_round_dds(state, 0); }
+void BM_LockstepRoundDdsTwoProcessesSecureSigned(benchmark::State& state) { lockstep_round_dds(state, 1); }
+void BM_LockstepRoundDdsTwoProcessesSecureEncrypted(benchmark::State& state) { lockstep_round_dds(state, 2); }
+// A fixed number of rounds per call: one peer process (and one discovery)
+// per call, not one per step of Google Benchmark's iteration search.
+BENCHMARK(BM_LockstepRoundDdsTwoProcesses)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
+BENCHMARK(BM_LockstepRoundDdsTwoProcessesSecureSigned)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
+BENCHMARK(BM_LockstepRoundDdsTwoProcessesSecureEncrypted)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
 
 }  // namespace
 
