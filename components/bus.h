@@ -4,8 +4,10 @@
 // Fast DDS) is chosen at deploy time and never changes their code.
 //
 // Delivery contract shared by both buses:
-//  * handlers run on the thread that owns the bus (inside publish() on the
-//    in-process bus, inside spin_once() on the Fast DDS bus);
+//  * handlers run one at a time, never beside the owner thread's own work
+//    (inside publish() on the in-process bus; inside spin_once() on the Fast
+//    DDS bus — on the calling thread, or on Fast DDS's receive thread while
+//    the caller waits there, DdsDelivery::kTransportThread);
 //  * samples of one writer reach a reader in publication order;
 //  * a Durability::kTransientLocal writer's last sample reaches readers that
 //    join later.
@@ -116,9 +118,16 @@ class Bus {
     return *this;
   }
 
-  // Runs the handlers of samples that have arrived, on the calling thread.
-  // Waits at most `max_wait` for the first one. Returns how many ran.
+  // Runs the handlers of samples that have arrived. Waits at most
+  // `max_wait` for the first one. Returns how many ran.
   virtual std::size_t spin_once(std::chrono::microseconds max_wait) = 0;
+
+  // Work to run right after a delivery's handlers, under the same one-at-a-
+  // time guarantee: the executor's step() of its components, so that a bus
+  // delivering on a transport thread publishes what step() answers without
+  // waking the owner thread first. Empty: none. A bus whose handlers run on
+  // the owner thread ignores it (the owner steps after spin_once anyway).
+  virtual void set_after_delivery(std::function<void()> after) { (void)after; }
 
   virtual std::string_view kind() const = 0;
 

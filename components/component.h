@@ -6,6 +6,7 @@
 // time (`plume run`, `plume world`, `plume vehicle`, tests).
 
 #include <chrono>
+#include <functional>
 #include <vector>
 
 #include "components/bus.h"
@@ -21,6 +22,21 @@ class Component {
   // timeouts and pacing only; simulated time comes from the messages.
   virtual void step(Clock::time_point now) { (void)now; }
   virtual bool finished() const { return false; }
+};
+
+// While alive, `bus` steps `components` right after each delivery
+// (Bus::set_after_delivery) unless `done()`, so on a bus that delivers on its
+// transport thread an answer computed in step() leaves from there. Every
+// executor loop holds one around its spinning.
+class StepAfterDelivery {
+ public:
+  StepAfterDelivery(Bus& bus, std::vector<Component*> components, std::function<bool()> done);
+  ~StepAfterDelivery();
+  StepAfterDelivery(const StepAfterDelivery&) = delete;
+  StepAfterDelivery& operator=(const StepAfterDelivery&) = delete;
+
+ private:
+  Bus& bus_;
 };
 
 struct ExecutorOptions {

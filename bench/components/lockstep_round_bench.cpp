@@ -12,8 +12,10 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+#include <stdlib.h>
 #include <unistd.h>
 
+#include "components/component.h"
 #include "components/dds/dds_bus.h"
 #include "components/inprocess_bus.h"
 #include "components/topics.h"
@@ -91,10 +93,13 @@ void end_peer(pc::DdsBus& bus, pc::testing::ChildProcess& peer) {
   if (peer.poll() < 0) peer.kill_hard();
 }
 
-// security: 0 none, 1 payload signed, 2 payload encrypted.
-void lockstep_round_dds(benchmark::State& state, int security) {
+// security: 0 none, 1 payload signed, 2 payload encrypted. Both processes
+// deliver in `delivery` mode (components/dds/dds_delivery.h).
+void lockstep_round_dds(benchmark::State& state, int security, pc::DdsDelivery delivery) {
   pc::DdsBusOptions options;
   options.domain_id = next_bench_domain();
+  options.delivery = delivery;
+  setenv("PLUME_DDS_DELIVERY", delivery == pc::DdsDelivery::kWaitSet ? "waitset" : "transport", 1);
   std::vector<std::string> peer_argv{PLUME_LOCKSTEP_PEER, std::to_string(options.domain_id), "peer"};
   if (security > 0) {
     const std::string keys = bench_keys(security == 2);
@@ -104,6 +109,8 @@ void lockstep_round_dds(benchmark::State& state, int security) {
   pc::DdsBus bus(options);
   pc::testing::Ticker ticker(bus, bench_options(static_cast<std::uint32_t>(state.range(0))));
   pc::testing::ChildProcess peer(peer_argv);
+  // On the transport thread the ticker's next round leaves as the answer lands.
+  const pc::StepAfterDelivery after_delivery(bus, {&ticker}, [] { return false; });
   // Warm up: discovery (and authentication) and the first rounds, bounded.
   const auto warmup_started = pc::Component::Clock::now();
   while (ticker.rounds_completed() < kWarmupRounds) {
@@ -125,8 +132,13 @@ void lockstep_round_dds(benchmark::State& state, int security) {
     ticker.step(now);
     bus.spin_once(std::chrono::microseconds(1000));
   }
+  // Iteration i ends when round first + i is complete: on the transport
+  // thread rounds go on while this thread waits, so the total is the time of
+  // exactly as many rounds as iterations (to within one wait of 1 ms).
+  const std::uint32_t first = ticker.rounds_completed();
+  std::uint32_t iteration = 0;
   for (auto _ : state) {
-    const auto target = ticker.rounds_completed() + 1;
+    const auto target = first + ++iteration;
     const auto round_started = pc::Component::Clock::now();
     while (ticker.rounds_completed() < target) {
       bus.spin_once(std::chrono::microseconds(1000));
@@ -145,12 +157,19 @@ void lockstep_round_dds(benchmark::State& state, int security) {
   state.counters["samples_per_round"] = static_cast<double>(state.range(0));
   end_peer(bus, peer);
 }
-void BM_LockstepRoundDdsTwoProcesses(benchmark::State& state) { lockstep_round_dds(state, 0); }
-void BM_LockstepRoundDdsTwoProcessesSecureSigned(benchmark::State& state) { lockstep_round_dds(state, 1); }
-void BM_LockstepRoundDdsTwoProcessesSecureEncrypted(benchmark::State& state) { lockstep_round_dds(state, 2); }
+constexpr auto kTransport = pc::DdsDelivery::kTransportThread;
+void BM_LockstepRoundDdsTwoProcesses(benchmark::State& state) { lockstep_round_dds(state, 0, kTransport); }
+void BM_LockstepRoundDdsTwoProcessesWaitSet(benchmark::State& state) {
+  lockstep_round_dds(state, 0, pc::DdsDelivery::kWaitSet);
+}
+void BM_LockstepRoundDdsTwoProcessesSecureSigned(benchmark::State& state) { lockstep_round_dds(state, 1, kTransport); }
+void BM_LockstepRoundDdsTwoProcessesSecureEncrypted(benchmark::State& state) {
+  lockstep_round_dds(state, 2, kTransport);
+}
 // A fixed number of rounds per call: one peer process (and one discovery)
 // per call, not one per step of Google Benchmark's iteration search.
 BENCHMARK(BM_LockstepRoundDdsTwoProcesses)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
+BENCHMARK(BM_LockstepRoundDdsTwoProcessesWaitSet)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
 BENCHMARK(BM_LockstepRoundDdsTwoProcessesSecureSigned)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
 BENCHMARK(BM_LockstepRoundDdsTwoProcessesSecureEncrypted)->Arg(1)->Arg(10)->UseRealTime()->Iterations(5000);
 

@@ -7,6 +7,7 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
@@ -14,8 +15,12 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "components/dds/participant_pool.h"
@@ -68,16 +73,65 @@ struct DdsBus::Impl {
   const dds::SecurePeers* secure_peers = nullptr;  // set under DDS Security: binds samples to senders
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
-  fdds::WaitSet waitset;
+  fdds::WaitSet waitset;  // kWaitSet only
+  DdsDelivery delivery = DdsDelivery::kWaitSet;
 
+  struct ReaderState;
+  // kTransportThread: Fast DDS calls it on its receive thread.
+  struct TransportListener final : fdds::DataReaderListener {
+    Impl* impl = nullptr;
+    void on_data_available(fdds::DataReader*) override { impl->deliver_on_transport_thread(); }
+  };
   struct ReaderState {
     fdds::DataReader* reader = nullptr;
     const TypeOps* ops = nullptr;
     detail::ErasedHandler handler;
     void* sample = nullptr;
+    TransportListener listener;
   };
   std::vector<ReaderState*> readers;  // null = removed while spinning
   int spinning = 0;
+
+  // kTransportThread. Whoever holds `executor` may run handlers and the
+  // after-delivery step: the owner thread always, except while it waits in
+  // spin_once(); then a receive thread may take it. A receive thread only
+  // tries it — it never waits for the owner, so no Fast DDS lock it holds is
+  // ever waited for by a thread that holds `executor` — and on failure leaves
+  // the samples to the holder and wakes the owner.
+  std::mutex executor;
+  std::atomic<std::thread::id> holder{};
+  std::function<void()> after_delivery;  // guarded by executor
+  std::size_t delivered_on_transport = 0;  // guarded by executor
+  bool closed = false;                     // guarded by executor: the bus is gone
+  std::mutex wake_mutex;
+  std::condition_variable wake;
+  bool wake_pending = false;  // guarded by wake_mutex
+
+  void lock_executor() {
+    executor.lock();
+    holder = std::this_thread::get_id();
+  }
+  void unlock_executor() {
+    holder = std::thread::id();
+    executor.unlock();
+  }
+  void wake_owner() {
+    {
+      std::lock_guard<std::mutex> lock(wake_mutex);
+      wake_pending = true;
+    }
+    wake.notify_one();
+  }
+  void wait_for_wake(std::chrono::microseconds max_wait) {
+    std::unique_lock<std::mutex> lock(wake_mutex);
+    wake.wait_for(lock, max_wait, [this] { return wake_pending; });
+    wake_pending = false;
+  }
+
+  // Takes every sample that has arrived, in reader order, and runs its
+  // handler with the sender's origin; both delivery modes come through here.
+  std::size_t deliver_all();
+  void deliver_on_transport_thread();
 
   void compact() {
     if (spinning == 0) readers.erase(std::remove(readers.begin(), readers.end(), nullptr), readers.end());
@@ -92,6 +146,49 @@ struct DdsBus::Impl {
     }
   }
 };
+
+std::size_t DdsBus::Impl::deliver_all() {
+  std::size_t delivered = 0;
+  ++spinning;
+  fdds::SampleInfo info;
+  for (std::size_t i = 0; i < readers.size(); ++i) {
+    auto* state = readers[i];
+    while (state && state->reader->take_next_sample(state->sample, &info) == ReturnCode_t::RETCODE_OK) {
+      const auto& writer = info.sample_identity.writer_guid();
+      if (info.valid_data && (!secure_peers || secure_peers->may_speak(writer, *state->ops, state->sample))) {
+        SampleOrigin origin;
+        std::copy(std::begin(writer.guidPrefix.value), std::end(writer.guidPrefix.value), origin.prefix.begin());
+        state->handler(state->sample, origin);
+        ++delivered;
+      }
+      state = readers[i];  // a handler may have dropped this reader
+    }
+  }
+  --spinning;
+  compact();
+  return delivered;
+}
+
+void DdsBus::Impl::deliver_on_transport_thread() {
+  // A write of the holder itself (to a reader of this process) calls back on
+  // its own thread: the holder takes the samples in its next pass.
+  if (holder.load() == std::this_thread::get_id() || !executor.try_lock()) {
+    wake_owner();
+    return;
+  }
+  holder = std::this_thread::get_id();
+  std::size_t delivered = 0;
+  if (!closed) {
+    for (std::size_t n = deliver_all(); n > 0; n = deliver_all()) {
+      delivered += n;
+      if (after_delivery) after_delivery();
+    }
+    delivered_on_transport += delivered;
+  }
+  const bool owner_must_step = delivered > 0 && !after_delivery;
+  unlock_executor();
+  if (owner_must_step) wake_owner();
+}
 
 namespace {
 
@@ -121,9 +218,11 @@ class DdsReader final : public detail::ReaderImpl {
  public:
   DdsReader(std::shared_ptr<DdsBus::Impl> impl, std::unique_ptr<DdsBus::Impl::ReaderState> state)
       : impl_(std::move(impl)), state_(std::move(state)) {
-    auto& condition = state_->reader->get_statuscondition();
-    condition.set_enabled_statuses(fdds::StatusMask::data_available());
-    impl_->waitset.attach_condition(condition);
+    if (impl_->delivery == DdsDelivery::kWaitSet) {
+      auto& condition = state_->reader->get_statuscondition();
+      condition.set_enabled_statuses(fdds::StatusMask::data_available());
+      impl_->waitset.attach_condition(condition);
+    }
     impl_->readers.push_back(state_.get());
   }
   std::size_t matched_writers() const override {
@@ -132,7 +231,11 @@ class DdsReader final : public detail::ReaderImpl {
     return static_cast<std::size_t>(status.current_count);
   }
   ~DdsReader() override {
-    impl_->waitset.detach_condition(state_->reader->get_statuscondition());
+    if (impl_->delivery == DdsDelivery::kWaitSet) {
+      impl_->waitset.detach_condition(state_->reader->get_statuscondition());
+    } else {
+      state_->reader->set_listener(nullptr);
+    }
     for (auto& r : impl_->readers)
       if (r == state_.get()) r = nullptr;
     impl_->compact();
@@ -148,6 +251,7 @@ class DdsReader final : public detail::ReaderImpl {
 }  // namespace
 
 DdsBus::DdsBus(const DdsBusOptions& options) : options_(options), impl_(std::make_shared<Impl>()) {
+  impl_->delivery = options.delivery;
   impl_->participant = &dds::participant_for(options.domain_id, options.transport, options.security, options.discovery);
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
@@ -162,9 +266,17 @@ DdsBus::DdsBus(const DdsBusOptions& options) : options_(options), impl_(std::mak
     throw std::runtime_error("cannot create DDS publisher/subscriber on domain " +
                              std::to_string(options.domain_id));
   }
+  // The constructing thread owns the bus (dds_bus.h, DdsBusOptions::delivery).
+  if (impl_->delivery == DdsDelivery::kTransportThread) impl_->lock_executor();
 }
 
-DdsBus::~DdsBus() = default;
+DdsBus::~DdsBus() {
+  if (impl_->delivery != DdsDelivery::kTransportThread) return;
+  // Ports may outlive the bus, but their handlers' components may not.
+  impl_->closed = true;
+  impl_->after_delivery = nullptr;
+  impl_->unlock_executor();
+}
 
 std::vector<std::string> DdsBus::qos_mismatches() const {
   const auto* report = dynamic_cast<const dds::QosMismatchReport*>(impl_->participant->get_listener());
@@ -188,7 +300,11 @@ std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic
                                                         detail::ErasedHandler handler) {
   auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
   auto state = std::make_unique<Impl::ReaderState>();
-  state->reader = impl_->subscriber->create_datareader_with_profile(&t, profile_for(qos, options_.ros2_naming));
+  const bool on_transport = impl_->delivery == DdsDelivery::kTransportThread;
+  state->listener.impl = impl_.get();
+  state->reader = impl_->subscriber->create_datareader_with_profile(
+      &t, profile_for(qos, options_.ros2_naming), on_transport ? &state->listener : nullptr,
+      on_transport ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
   if (!state->reader) throw std::runtime_error("cannot create DDS reader on " + t.get_name());
   state->ops = &ops;
   state->handler = std::move(handler);
@@ -196,34 +312,30 @@ std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic
   return std::make_shared<DdsReader>(impl_, std::move(state));
 }
 
+void DdsBus::set_after_delivery(std::function<void()> after) {
+  if (impl_->delivery == DdsDelivery::kTransportThread) impl_->after_delivery = std::move(after);
+}
+
 std::size_t DdsBus::spin_once(std::chrono::microseconds max_wait) {
   auto& impl = *impl_;
+  if (impl.delivery == DdsDelivery::kTransportThread) {
+    // Samples a receive thread could not take while this thread held the bus.
+    std::size_t delivered = impl.deliver_all();
+    if (delivered == 0 && max_wait.count() > 0) {
+      impl.unlock_executor();
+      impl.wait_for_wake(max_wait);
+      impl.lock_executor();
+      delivered = impl.deliver_all();
+    }
+    return delivered + std::exchange(impl.delivered_on_transport, 0);
+  }
   if (max_wait.count() > 0) {
     fdds::ConditionSeq active;
     const auto us = max_wait.count();
     impl.waitset.wait(active, eprosima::fastrtps::Duration_t(static_cast<int32_t>(us / 1000000),
                                                             static_cast<uint32_t>((us % 1000000) * 1000)));
   }
-  std::size_t delivered = 0;
-  ++impl.spinning;
-  fdds::SampleInfo info;
-  for (std::size_t i = 0; i < impl.readers.size(); ++i) {
-    auto* state = impl.readers[i];
-    while (state && state->reader->take_next_sample(state->sample, &info) == ReturnCode_t::RETCODE_OK) {
-      const auto& writer = info.sample_identity.writer_guid();
-      if (info.valid_data &&
-          (!impl.secure_peers || impl.secure_peers->may_speak(writer, *state->ops, state->sample))) {
-        SampleOrigin origin;
-        std::copy(std::begin(writer.guidPrefix.value), std::end(writer.guidPrefix.value), origin.prefix.begin());
-        state->handler(state->sample, origin);
-        ++delivered;
-      }
-      state = impl.readers[i];  // a handler may have dropped this reader
-    }
-  }
-  --impl.spinning;
-  impl.compact();
-  return delivered;
+  return impl.deliver_all();
 }
 
 }  // namespace plume::components

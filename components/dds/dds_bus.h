@@ -12,6 +12,7 @@
 
 #include "components/bus.h"
 #include "components/dds/discovery.h"
+#include "components/dds/dds_delivery.h"
 #include "components/dds/dds_transport.h"
 #include "components/dds/security_properties.h"
 
@@ -28,6 +29,9 @@ struct DdsBusOptions {
   // the partition named after its identity, which its permissions require,
   // and reads every partition.
   dds::DdsSecurity security;
+  // kTransportThread: the thread that constructs the bus owns it and must be
+  // the one that calls spin_once() and destroys it.
+  DdsDelivery delivery = DdsDelivery::kWaitSet;
 };
 
 class DdsBus final : public Bus {
@@ -38,6 +42,7 @@ class DdsBus final : public Bus {
   DdsBus& operator=(const DdsBus&) = delete;
 
   std::size_t spin_once(std::chrono::microseconds max_wait) override;
+  void set_after_delivery(std::function<void()> after) override;
   std::string_view kind() const override { return "dds"; }
 
   // Peers' endpoints Fast DDS refused to match, one message per topic and

@@ -75,6 +75,9 @@ components::DdsBusOptions bus_options(const CommonArgs& a, const std::string& id
   o.discovery.server = a.discovery_server;
   o.ros2_naming = a.ros2;
   if (!a.security_dir.empty()) o.security = {a.security_dir, identity};
+  // One wake-up per sample (docs/dds_delivery.md); each loop below hands its
+  // component's step to the bus.
+  o.delivery = components::dds_delivery_from_environment(components::DdsDelivery::kTransportThread);
   return o;
 }
 
@@ -89,6 +92,7 @@ bool spin_supervised(components::Bus& bus, const std::vector<components::Compone
                      const components::Component& until, const CommonArgs& a, std::string& why) {
   bool heard = false;
   auto last = Clock::now();
+  const components::StepAfterDelivery after_delivery(bus, components, [&until] { return until.finished(); });
   while (!until.finished()) {
     const auto now = Clock::now();
     for (auto* c : components) c->step(now);
@@ -148,6 +152,7 @@ int world_command(const CommonArgs& a, std::size_t observers, double answer_time
   // The world is the clock: it never times out on silence (a silent vehicle
   // is dropped by the lock-step), only on a run that never starts.
   const auto give_up = Clock::now() + seconds(a.startup_timeout_s);
+  const components::StepAfterDelivery after_delivery(bus, {&world}, [&world] { return world.finished(); });
   while (!world.finished()) {
     const auto now = Clock::now();
     world.step(now);

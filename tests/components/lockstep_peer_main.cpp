@@ -4,6 +4,7 @@
 // With SECURITY_DIR it uses the identity PARTICIPANT_ID there (DDS Security).
 // Announces itself as kind "pid:<its pid>", answers every round, exits 0 when
 // the master reports the end (RunStatus), 3 after 120 s without an end.
+// Delivers on the transport thread unless PLUME_DDS_DELIVERY=waitset.
 
 #include <unistd.h>
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   options.domain_id = static_cast<std::uint32_t>(std::strtoul(argv[1], nullptr, 10));
   if (argc > 3 && std::string(argv[3]) == "udp") options.transport = pc::DdsTransport::kUdp;
   if (argc > 4) options.security = {argv[4], argv[2]};
+  options.delivery = pc::dds_delivery_from_environment(pc::DdsDelivery::kTransportThread);
   pc::DdsBus bus(options);
   pc::testing::Echo echo(bus, argv[2], "pid:" + std::to_string(getpid()));
   const auto deadline = pc::Component::Clock::now() + std::chrono::seconds(120);
