@@ -26,6 +26,7 @@ add_library(plume_scenarios STATIC
   scenario.cpp
   schema_check.cpp
   scenario_loader.cpp
+  unset_settings.cpp
   named_registry.cpp
   declarator_registry.cpp
   behavior_registry.cpp

@@ -5,6 +5,7 @@
 #include "scenarios/scenario_loader.h"
 #include "vehicles/siz_f.h"
 #include "vehicles/siz_t.h"
+#include "vehicles/swarm_siz_f.h"
 #include "vehicles/vehicle_config.h"
 
 namespace plume::scenarios {
@@ -29,7 +30,7 @@ Params params_from(const json& params) {
   return full.get<Params>();
 }
 
-DeclaratorRegistry with_paper_declarators() {
+DeclaratorRegistry with_built_in_declarators() {
   DeclaratorRegistry r("declarator");
   r.add({"siz_t", params_schema_of("siz_t"), nullptr,
          [](const json& p) {
@@ -47,13 +48,22 @@ DeclaratorRegistry with_paper_declarators() {
            return std::string(buf);
          },
          [](const json& p) { return std::make_unique<vehicles::SizF>(params_from<vehicles::SizFParams>(p)); }});
+  // The cooperative SIZ_F: the same parameters and bounds as siz_f, over the swarm's LCDPs.
+  r.add({"swarm_siz_f", params_schema_of("siz_f"), nullptr,
+         [](const json& p) {
+           const auto s = params_from<vehicles::SizFParams>(p);
+           char buf[96];
+           std::snprintf(buf, sizeof buf, "over the swarm's LCDPs, ε_F = %g m, N_min = %d", s.epsilon_m, s.n_min);
+           return std::string(buf);
+         },
+         [](const json& p) { return std::make_unique<vehicles::SwarmSizF>(params_from<vehicles::SizFParams>(p)); }});
   return r;
 }
 
 }  // namespace
 
 DeclaratorRegistry& declarator_registry() {
-  static DeclaratorRegistry registry = with_paper_declarators();
+  static DeclaratorRegistry registry = with_built_in_declarators();
   return registry;
 }
 

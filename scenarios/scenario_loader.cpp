@@ -12,6 +12,7 @@
 #include "scenarios/embedded_schema.h"
 #include "scenarios/external_vehicles.h"
 #include "scenarios/json_depth.h"
+#include "scenarios/unset_settings.h"
 #include "scenarios/work_limits.h"
 #include "vehicles/vehicle_agent.h"
 #include "vehicles/vehicle_config.h"
@@ -370,6 +371,7 @@ json scenario_to_json(const Scenario& s) {
         jv["behaviors"][layer] = {{"name", (*part)->name}, {"params", (*part)->params}};
       }
     }
+    erase_unset_settings(jv);
     jv["id"] = v.id;
     jv["home_m"] = v.home_m;
     if (v.depth_m) jv["depth_m"] = *v.depth_m;

@@ -36,6 +36,7 @@ world::WorldServiceConfig world_config(const Scenario& scenario, std::uint32_t r
   for (const auto& v : scenario.vehicles) {
     wc.vehicle_depth_m[v.id] = v.depth_m;
     wc.vehicle_ids.push_back(v.id);
+    wc.vehicle_declarators[v.id] = declarator_names(v);
     plume_msgs::msg::VehicleAssignment a;
     a.vehicle_id(v.id);
     a.home_x_m(v.home_m.x());

@@ -30,6 +30,10 @@ TEST(PacedVehicle, MissedRoundsAreDeadReckonedSoTheAnswerIsOnTheWorldsClock) {
   auto reading_out = world.advertise(topics::kSensorReading);
   std::optional<msg::VehicleState> answer;
   auto state_in = world.subscribe(topics::kVehicleState, [&](const msg::VehicleState& v) { answer = v; });
+  // The world reads the vehicle's events too (it relays them to the swarm); a
+  // vehicle answers only once every reader of its outputs is there.
+  auto lcdps_in = world.subscribe(topics::kLcdpEvent, [](const msg::LcdpEvent&) {});
+  auto declarations_in = world.subscribe(topics::kSourceDeclaration, [](const msg::SourceDeclaration&) {});
   vehicles::VehicleComponent vehicle(bus.participant("vehicle/auv1"), vehicle_config(s, 0, s.vehicles.front()));
 
   constexpr std::uint32_t kSteps = 7;
