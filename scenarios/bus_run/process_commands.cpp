@@ -198,7 +198,16 @@ int vehicle_command(const CommonArgs& a, const std::string& id) {
 
 int score_command(const CommonArgs& a, const std::string& result_path, bool trace) {
   const Scenario s = load(a);
-  components::DdsBus bus(bus_options(a, "scorer"));
+  // The scorer stays on the WaitSet: what it records depends on the order in
+  // which it handles samples of different writers (a vehicle's LcdpEvent
+  // beside the world's states and end of run). One WaitSet pass handles every
+  // sample that has arrived, in reader order, as the in-process bus does;
+  // handled one by one on the receive thread, a swarm3 run over DDS recorded
+  // one LCDP more and another closest approach (docs/dds_delivery.md). It is
+  // not on the lock-step's path, so this costs no round trip.
+  auto scorer_options = bus_options(a, "scorer");
+  scorer_options.delivery = components::DdsDelivery::kWaitSet;
+  components::DdsBus bus(scorer_options);
   RunRecorderConfig rc = recorder_config(s, a.run, run_seed_for(s, a.run));
   rc.record_trace = trace;
   RunRecorder recorder(bus, rc);
