@@ -75,6 +75,9 @@ components::DdsBusOptions bus_options(const CommonArgs& a, const std::string& id
   o.discovery.server = a.discovery_server;
   o.ros2_naming = a.ros2;
   if (!a.security_dir.empty()) o.security = {a.security_dir, identity};
+  // One wake-up per sample (docs/dds_delivery.md); each loop below hands its
+  // component's step to the bus.
+  o.delivery = components::dds_delivery_from_environment(components::DdsDelivery::kTransportThread);
   return o;
 }
 
@@ -89,6 +92,7 @@ bool spin_supervised(components::Bus& bus, const std::vector<components::Compone
                      const components::Component& until, const CommonArgs& a, std::string& why) {
   bool heard = false;
   auto last = Clock::now();
+  const components::StepAfterDelivery after_delivery(bus, components, [&until] { return until.finished(); });
   while (!until.finished()) {
     const auto now = Clock::now();
     for (auto* c : components) c->step(now);
@@ -148,6 +152,7 @@ int world_command(const CommonArgs& a, std::size_t observers, double answer_time
   // The world is the clock: it never times out on silence (a silent vehicle
   // is dropped by the lock-step), only on a run that never starts.
   const auto give_up = Clock::now() + seconds(a.startup_timeout_s);
+  const components::StepAfterDelivery after_delivery(bus, {&world}, [&world] { return world.finished(); });
   while (!world.finished()) {
     const auto now = Clock::now();
     world.step(now);
@@ -193,7 +198,16 @@ int vehicle_command(const CommonArgs& a, const std::string& id) {
 
 int score_command(const CommonArgs& a, const std::string& result_path, bool trace) {
   const Scenario s = load(a);
-  components::DdsBus bus(bus_options(a, "scorer"));
+  // The scorer stays on the WaitSet: what it records depends on the order in
+  // which it handles samples of different writers (a vehicle's LcdpEvent
+  // beside the world's states and end of run). One WaitSet pass handles every
+  // sample that has arrived, in reader order, as the in-process bus does;
+  // handled one by one on the receive thread, a swarm3 run over DDS recorded
+  // one LCDP more and another closest approach (docs/dds_delivery.md). It is
+  // not on the lock-step's path, so this costs no round trip.
+  auto scorer_options = bus_options(a, "scorer");
+  scorer_options.delivery = components::DdsDelivery::kWaitSet;
+  components::DdsBus bus(scorer_options);
   RunRecorderConfig rc = recorder_config(s, a.run, run_seed_for(s, a.run));
   rc.record_trace = trace;
   RunRecorder recorder(bus, rc);
