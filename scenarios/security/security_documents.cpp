@@ -40,7 +40,13 @@ std::vector<std::string> published_topics(RoleKind kind) {
 }
 
 std::string governance_xml(const GovernanceOptions& o) {
-  const char* data = o.encrypt_payload ? "ENCRYPT" : "SIGN";
+  // Signed, not encrypted: the submessage (metadata) carries a GMAC over the
+  // whole DATA submessage, serialized payload included, so every sample is
+  // still authenticated; the payload itself is left plain. (Fast DDS 2.9.1's
+  // payload-level SIGN fails to decode on the receiver: "Error decoding
+  // encoded payload".)
+  const char* metadata = o.encrypt_payload ? "ENCRYPT" : "SIGN";
+  const char* data = o.encrypt_payload ? "ENCRYPT" : "NONE";
   return std::string(R"(<?xml version="1.0" encoding="UTF-8"?>
 <!-- plume-swarm governance: every participant authenticates (PKI-DH), discovery
      and liveliness are encrypted, every topic is access-controlled. -->
@@ -64,7 +70,7 @@ std::string governance_xml(const GovernanceOptions& o) {
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>)") +
-         data + R"(</metadata_protection_kind>
+         metadata + R"(</metadata_protection_kind>
           <data_protection_kind>)" + data + R"(</data_protection_kind>
         </topic_rule>
       </topic_access_rules>

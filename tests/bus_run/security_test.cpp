@@ -218,6 +218,25 @@ TEST_F(SecureRunTest, SecureRunEqualsThePlainRun) {
   EXPECT_EQ(lines(secure), lines(plain));
 }
 
+TEST_F(SecureRunTest, SignedOnlyRunEqualsThePlainRun) {
+  // `plume keys --no-encrypt`: samples authenticated (a GMAC over each DATA
+  // submessage), payloads plain. Fast DDS 2.9.1's payload-level SIGN made
+  // every receiver fail to decode; this catches a governance that does so.
+  const fs::path signed_keys = temp_dir("signed-keys");
+  security::GovernanceOptions governance;
+  governance.encrypt_payload = false;
+  security::make_keys(signed_keys.string(), security::scenario_roles(load_scenario_file(*scenario_path)), governance);
+  EXPECT_NE(read_file(signed_keys / "governance.xml").find("<metadata_protection_kind>SIGN"), std::string::npos);
+  ProcessRunOptions o = options(87, false);
+  o.security_dir = signed_keys.string();
+  const RunResult plain = run(options(88, false));
+  const RunResult signed_only = run(o);
+  ASSERT_EQ(signed_only.vehicles.size(), 2u);
+  EXPECT_FALSE(signed_only.vehicles[0].lost);
+  EXPECT_FALSE(signed_only.vehicles[1].lost);
+  EXPECT_EQ(lines(signed_only), lines(plain));
+}
+
 TEST_F(SecureRunTest, ParticipantWithoutCredentialsNeitherDiscoversNorInjects) {
   const RunResult undisturbed = run(options(83, true));
   RunResult attacked;
