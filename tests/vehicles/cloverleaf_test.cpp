@@ -20,7 +20,7 @@ using testing::run_period;
 struct ScriptedPlume {
   double t_first_s;              // the single Find-Plume contact
   bool first_done = false;
-  Pose first_at;
+  Pose first_at{};
   Sample operator()(const Pose& p) {
     Sample s = quiet_sample(p);
     if (!first_done && p.t_s >= t_first_s - 1e-9) {
