@@ -74,6 +74,14 @@ TEST(PacedVehicle, MissedRoundsAreDeadReckonedSoTheAnswerIsOnTheWorldsClock) {
   EXPECT_GT(std::hypot(late->poses().front().x_m() - first->poses().back().x_m(),
                        late->poses().front().y_m() - first->poses().back().y_m()),
             1.0);
+  // A round beyond the mission window (T_max 600 s: ceil(600 / 0.7) + 2 =
+  // 860 periods) is no round of this run: ignored with a message, not
+  // dead-reckoned towards nor answered.
+  const auto later = ask(100);
+  ASSERT_TRUE(later);
+  EXPECT_NEAR(later->t_s(), kStart_s + 100 * kPeriod_s, 1e-9);
+  EXPECT_FALSE(ask(861));
+  EXPECT_FALSE(ask(4000000000u));
 }
 
 }  // namespace

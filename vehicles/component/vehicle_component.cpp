@@ -1,5 +1,6 @@
 #include "vehicles/component/vehicle_component.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -82,6 +83,10 @@ void VehicleComponent::on_info(const msg::RunInfo& info, const components::Sampl
   mission.area_m = Eigen::AlignedBox2d(Eigen::Vector2d(info.area_x_min_m(), info.area_y_min_m()),
                                        Eigen::Vector2d(info.area_x_max_m(), info.area_y_max_m()));
   steps_per_period_ = static_cast<int>(info.steps_per_period());
+  // The last period the mission window can hold (T_max is mission time, so
+  // from t_start); a reading beyond it is no round of this run.
+  last_period_ = static_cast<std::uint32_t>(
+      std::min(std::ceil(info.t_max_s() / (info.steps_per_period() * info.dt_s())) + 2.0, 4.0e9));
   expected_observers_ = info.expected_observers();
   dt_s_ = info.dt_s();
   agent_ = config_.parts ? std::make_unique<VehicleAgent>(config_.agent, mission, config_.parts())
@@ -122,6 +127,12 @@ void VehicleComponent::on_reading(const msg::SensorReading& reading, const compo
   // happen: then the samples were taken at older poses and are not ours to
   // absorb, and the vehicle dead-reckons through the missed periods so its
   // clock is the world's again (a real vehicle does not stop either).
+  if (reading.period() > last_period_) {
+    world_.say_once(origin, "SensorReading",
+                    "ignoring SensorReading of period " + std::to_string(reading.period()) + " from participant " +
+                        origin.text() + ": the mission ends by period " + std::to_string(last_period_));
+    return;
+  }
   const auto& in = reading.samples();
   const bool in_step = planned_periods_ == reading.period();
   while (planned_periods_ < reading.period() && !agent_->mission_complete()) {

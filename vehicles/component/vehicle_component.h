@@ -84,6 +84,7 @@ class VehicleComponent final : public components::Component {
   double dt_s_ = 0.0;
   // Periods planned so far: period k is in step with the world when this is k.
   std::uint32_t planned_periods_ = 0;
+  std::uint32_t last_period_ = 0;
   components::LockstepFollower follower_;
   bool run_over_ = false;
   std::string end_reason_;
