@@ -42,8 +42,8 @@ constexpr std::uint32_t kMask = Table::kLayers - 1;
 
 // The ziggurat's fast path on candidates [0, want): out[c] = u x[layer];
 // returns how many missed |u| < ratio[layer], their indices ascending in
-// misses[]. (An AVX2 variant of this loop measured no faster: the
-// generators' dependent chains were the cost, not these independent steps.)
+// misses[]. (An AVX2 variant of this loop, 8 candidates at a time, measured
+// no faster on the development machine, for reasons not found; world/README.md.)
 std::size_t candidates(const Table& t, const std::uint64_t* words, std::size_t want, double* out,
                        std::uint32_t* misses) {
   std::size_t n_miss = 0;
