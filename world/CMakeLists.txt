@@ -21,6 +21,9 @@ target_link_libraries(plume_world_core PUBLIC Eigen3::Eigen plume_root_include P
 # AVX-512F, would otherwise contract): every variant rounds each product and
 # sum as the portable build does, so a seed gives the same plume on every x86-64.
 target_compile_options(plume_world_core PRIVATE -ffp-contract=off)
+# The Box-Muller square roots are one vector instruction only where sqrt need
+# not set errno (its argument is never negative there).
+set_source_files_properties(normal_stream.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # Header-only: world_config.h lists each struct's keys once.
 add_library(plume_world_config INTERFACE)

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "report_test_util.h"
 #include "scenarios/batch_runner.h"
 #include "scenarios/report/report.h"
@@ -65,6 +67,20 @@ std::vector<std::string> figures_of(const std::string& html) {
   return figures;
 }
 
+// Declarations (success or spurious: a position) in runs.jsonl, of run
+// `run` (all runs when negative) and declarator `declarator` (all when empty).
+std::size_t declared(const fs::path& dir, int run, const std::string& declarator) {
+  std::ifstream in(dir / "runs.jsonl");
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (run >= 0 && j.at("run").get<int>() != run) continue;
+    if (!declarator.empty() && j.at("declarator") != declarator) continue;
+    n += !j.at("x_m").is_null();
+  }
+  return n;
+}
+
 std::size_t drawing_elements(const std::string& svg) {
   std::size_t n = 0;
   for (const char* e : {"<rect", "<circle", "<line", "<polyline", "<polygon", "<text"}) n += count(svg, e);
@@ -72,7 +88,8 @@ std::size_t drawing_elements(const std::string& svg) {
 }
 
 TEST(ReportEndToEnd, PageHoldsEveryFigureAndSectionAndNothingExternal) {
-  const std::string html = slurp(smoke_folder("smoke_page") / "report.html");
+  const fs::path dir = smoke_folder("smoke_page");
+  const std::string html = slurp(dir / "report.html");
   ASSERT_FALSE(html.empty());
   for (const char* id : {"table-i", "missions", "distributions", "outcomes", "parameters"}) {
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\">"), std::string::npos) << id;
@@ -88,14 +105,18 @@ TEST(ReportEndToEnd, PageHoldsEveryFigureAndSectionAndNothingExternal) {
   EXPECT_EQ(count(html, "<h3>Run "), 1u);
   EXPECT_NE(html.find("Trajectory from the folder's trace CSV"), std::string::npos);
   EXPECT_EQ(html.find("class=\"warning\""), std::string::npos) << "the replay disagrees with the results";
-  // The end panel shows both declarations, LCDPs and the plume.
-  EXPECT_EQ(count(figures[1], "class=\"declaration\""), 2u);
+  // The end panel shows run 0's declarations (those in runs.jsonl), LCDPs and the plume.
+  ASSERT_GT(declared(dir, 0, ""), 0u);
+  EXPECT_EQ(count(figures[1], "class=\"declaration\""), declared(dir, 0, ""));
   EXPECT_GT(count(figures[1], "class=\"lcdp\""), 5u);
   EXPECT_GT(count(figures[0], "class=\"filament\""), 20u);
-  EXPECT_EQ(count(figures[0], "class=\"flow-arrow\""), 2u * 21u * 21u);
-  // Scatters: one marker per run.
-  EXPECT_EQ(count(figures[2], "class=\"declaration\""), 2u);
-  EXPECT_EQ(count(figures[3], "class=\"declaration\""), 2u);
+  // A flow arrow (line and head) at each of the 21 x 21 grid points, but for
+  // the odd near-calm point whose arrow would be shorter than half a pixel.
+  EXPECT_LE(count(figures[0], "class=\"flow-arrow\""), 2u * 21u * 21u);
+  EXPECT_GE(count(figures[0], "class=\"flow-arrow\""), 2u * (21u * 21u - 5u));
+  // Scatters: one marker per run that declared.
+  EXPECT_EQ(count(figures[2], "class=\"declaration\""), declared(dir, -1, "siz_t"));
+  EXPECT_EQ(count(figures[3], "class=\"declaration\""), declared(dir, -1, "siz_f"));
   // Table I: the paper's row and ours per declarator.
   EXPECT_EQ(count(html, "<tr class=\"paper\">"), 2u);
   EXPECT_NE(html.find("ours: SIZ_F (ε_F = 6 m, N_min = 6)"), std::string::npos);

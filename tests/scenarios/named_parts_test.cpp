@@ -219,6 +219,7 @@ TEST(NamedBehaviors, AReplacedLayerIsTheOneFlown) {
   register_test_parts();
   json doc = paper_table1();
   doc["mission"]["t_max_s"] = 20.0;
+  doc["instruments"]["threshold_per_cm3"] = 1e12;  // no detection: Find-Plume flies the whole mission
   doc["vehicles"][0]["behaviors"] = {{"find_plume", {{"name", "north"}}}};
   const Scenario s = scenario_from_json(doc, "north");
   RunOptions o;
@@ -227,8 +228,7 @@ TEST(NamedBehaviors, AReplacedLayerIsTheOneFlown) {
   const auto& trace = r.vehicles[0].trace;
   ASSERT_FALSE(trace.empty());
   // From home (80, -30), first toward the centre, then north at 1 m/s from
-  // the first sample on (the zig-zag would leave at 70 degrees off up-flow):
-  // no detection there in 20 s.
+  // the first sample on (the zig-zag would leave at 70 degrees off up-flow).
   EXPECT_NEAR(trace.back().heading_rad, M_PI / 2, 0.02);
   EXPECT_NEAR(trace.back().p_m.x(), 80.0, 4.0);
   EXPECT_GT(trace.back().p_m.y(), -30.0 + 12.0);

@@ -105,7 +105,7 @@ void expect_standard_normal(const std::vector<double>& z) {
     s2 += z[i] * z[i];
     s4 += z[i] * z[i] * z[i] * z[i];
     beyond_3 += std::fabs(z[i]) > 3.0;
-    beyond_4 += std::fabs(z[i]) > 4.0;  // only the tail algorithm reaches beyond R = 3.65
+    beyond_4 += std::fabs(z[i]) > 4.0;
     if (i > 0) lag += z[i] * z[i - 1];
   }
   EXPECT_NEAR(s1 / n, 0.0, 0.003);
@@ -124,9 +124,9 @@ TEST(NormalStream, HasStandardMomentsAndTails) {
   expect_standard_normal(z);
 }
 
-TEST(NormalStream, HistogramFollowsTheDensityInEveryLayer) {
+TEST(NormalStream, HistogramFollowsTheDensity) {
   // Bins of 0.1 over [-4, 4]: each within 5 standard errors of the exact
-  // probability, so a wrong layer width or wedge test shows.
+  // probability, so a wrong quarter turn or series term shows.
   NormalStream normals(5);
   std::vector<double> z(4000000);
   normals.fill(z.data(), z.size());
@@ -141,6 +141,66 @@ TEST(NormalStream, HistogramFollowsTheDensityInEveryLayer) {
     const double se = std::sqrt(n * p * (1.0 - p));
     EXPECT_NEAR(count[b], n * p, 5.0 * se + 1.0) << "bin starting at " << lo;
   }
+}
+
+// Words of every kind: random ones, and the ends of both 32-bit halves'
+// ranges and the quarter-turn boundaries of the angle.
+std::vector<std::uint64_t> test_words(std::size_t groups) {
+  Rng rng(21);
+  std::vector<std::uint64_t> words(8 * groups);
+  for (auto& w : words) w = rng.next_u64();
+  const std::uint32_t edges[] = {0u, 1u, 255u, 256u, 0x1fffffffu, 0x20000000u, 0x3fffffffu, 0x40000000u,
+                                 0x7fffffffu, 0x80000000u, 0xbfffffffu, 0xc0000000u, 0xdfffffffu, 0xe0000000u,
+                                 0xfffffffeu, 0xffffffffu};
+  for (std::size_t i = 0; i < 16; ++i) {
+    // Groups 0 and 1: edge i as radius half k (of words 0-3) and angle half k (of words 4-7).
+    const std::size_t g = i / 8, k = i % 8, shift = 32 * (k % 2);
+    const std::uint64_t keep = 0xffffffffULL << (32 - shift), edge = std::uint64_t{edges[i]} << shift;
+    words[8 * g + k / 2] = (words[8 * g + k / 2] & keep) | edge;
+    words[8 * g + 4 + k / 2] = (words[8 * g + 4 + k / 2] & keep) | edge;
+  }
+  return words;
+}
+
+TEST(NormalStream, DrawsAreTheBoxMullerTransformToSinglePrecision) {
+  // Against the transform in double precision with the C library's log, cos
+  // and sin, from the same words and uniforms: within a few single-precision
+  // roundings, so a wrong series coefficient or quarter turn fails.
+  constexpr std::size_t kGroups = 20000;
+  const std::vector<std::uint64_t> words = test_words(kGroups);
+  std::vector<double> z(16 * kGroups);
+  detail::box_muller_groups(words.data(), kGroups, z.data(), detail::has_avx2());
+  double worst = 0.0;
+  for (std::size_t g = 0; g < kGroups; ++g) {
+    for (std::size_t k = 0; k < 8; ++k) {
+      const std::uint32_t a = static_cast<std::uint32_t>(words[8 * g + k / 2] >> (32 * (k % 2)));
+      const std::uint32_t b = static_cast<std::uint32_t>(words[8 * g + 4 + k / 2] >> (32 * (k % 2)));
+      // u = (a + 1) / 2^32 rounded to single precision, as the stream rounds it.
+      const float u = static_cast<float>(a >> 8) * 0x1.0p-24f + static_cast<float>((a & 255u) + 1u) * 0x1.0p-32f;
+      const double r = std::sqrt(-2.0 * std::log(static_cast<double>(u)));
+      const double theta = 2.0 * M_PI * static_cast<double>(b) * 0x1.0p-32;
+      worst = std::max(worst, std::fabs(z[16 * g + k] - r * std::cos(theta)) / std::max(1.0, r));
+      worst = std::max(worst, std::fabs(z[16 * g + 8 + k] - r * std::sin(theta)) / std::max(1.0, r));
+    }
+  }
+  EXPECT_LT(worst, 6e-7);  // 10 roundings of 2^-24
+  // The ends: the smallest uniform gives the largest radius, sqrt(2 ln 2^32);
+  // the largest gives 0. Pair 0 of group 0 has a = b = 0, pair 7 of group 1
+  // a = b = 0xffffffff.
+  EXPECT_NEAR(z[0], std::sqrt(64.0 * std::log(2.0)), 1e-5);
+  EXPECT_EQ(z[8], 0.0);
+  EXPECT_EQ(z[16 + 7], 0.0);
+  EXPECT_EQ(z[16 + 15], 0.0);
+}
+
+TEST(NormalStream, Avx2AndPortableTransformsGiveTheSameBits) {
+  if (!detail::has_avx2()) GTEST_SKIP() << "no AVX2 on this processor";
+  constexpr std::size_t kGroups = 5000;
+  const std::vector<std::uint64_t> words = test_words(kGroups);
+  std::vector<double> a(16 * kGroups), b(16 * kGroups);
+  detail::box_muller_groups(words.data(), kGroups, a.data(), true);
+  detail::box_muller_groups(words.data(), kGroups, b.data(), false);
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "draw " << i;
 }
 
 TEST(NormalStream, LanesAreTheScalarGeneratorsOfTheirSeeds) {
@@ -170,6 +230,15 @@ TEST(NormalStream, SameSeedSameDrawsOtherSeedOthers) {
   EXPECT_EQ(za, zb);
   EXPECT_NE(za, zc);
   EXPECT_TRUE(a == b);
+}
+
+TEST(NormalStream, PartialGroupsAreTheFirstDrawsOfAWholeGroup) {
+  NormalStream a(4), b(4);
+  std::vector<double> whole(32), part(21);
+  a.fill(whole.data(), whole.size());
+  b.fill(part.data(), part.size());
+  for (std::size_t i = 0; i < part.size(); ++i) EXPECT_EQ(part[i], whole[i]) << i;
+  EXPECT_TRUE(a == b);  // both used 16 words
 }
 
 TEST(Ziggurat, TheTopLayerClosesAtZero) {
