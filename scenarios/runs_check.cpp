@@ -6,6 +6,7 @@
 
 #include "scenarios/batch_error.h"
 #include "scenarios/results_runs.h"
+#include "scenarios/results_revision.h"
 #include "scenarios/scenario_digest.h"
 #include "scenarios/single_run.h"
 
@@ -49,7 +50,9 @@ CheckedRuns check_runs_file(const fs::path& path, const Scenario& scenario, cons
     }
     if (id->scenario_digest != identity.scenario_digest) {
       throw BatchError(where + "written for scenario digest " + id->scenario_digest + ", but " + scenario.name +
-                       " has digest " + identity.scenario_digest + " (another scenario's results)");
+                       " has digest " + identity.scenario_digest +
+                       " (another scenario's results, or another build's whose runs differ: this plume makes results "
+                       "revision " + std::to_string(kResultsRevision) + "; run into a new --out)");
     }
     if (id->master_seed != identity.master_seed) {
       throw BatchError(where + "written with master seed " + std::to_string(id->master_seed) + ", expected " +

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "scenarios/results_revision.h"
 #include "scenarios/scenario_loader.h"
 
 namespace plume::scenarios {
@@ -12,6 +13,7 @@ std::string scenario_digest(const Scenario& scenario) {
   j.erase("runs");
   j.erase("master_seed");
   j.erase("expect");  // what a batch is judged by does not change its runs
+  j["results_revision"] = kResultsRevision;  // the code that makes the runs
   // nlohmann::json keeps object keys sorted, so equal scenarios dump equally.
   const std::string text = j.dump();
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis

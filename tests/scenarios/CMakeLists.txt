@@ -11,6 +11,7 @@ add_executable(scenarios_tests
   scenario_loader_test.cpp
   named_parts_test.cpp
   unset_settings_test.cpp
+  results_revision_test.cpp
   schema_bounds_test.cpp
   batch_runner_test.cpp
   paper_table1_test.cpp

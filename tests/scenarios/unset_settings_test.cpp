@@ -13,13 +13,15 @@ namespace {
 using nlohmann::json;
 
 // The digests runs.jsonl carried for these files before the swarm settings
-// existed (`plume run FILE --runs 1` with the build of main at 0698937).
+// existed (`plume run FILE --runs 1` with the build of main at 0698937),
+// re-taken when the results revision became part of the digest (revision 3):
+// the swarm settings, unset, still add nothing to the canonical scenario.
 TEST(SwarmSettings, ShippedScenariosKeepTheirDigest) {
   const std::pair<const char*, const char*> files[] = {
-      {"scenarios/best_accuracy.json", "bc884c2a6543ad3a"},
-      {"scenarios/paper_table1.json", "db5f8882cbe88265"},
-      {"scenarios/smoke.json", "fe6c78d8758b7a76"},
-      {"scenarios/swarm3.json", "c999d77009df9d2c"},
+      {"scenarios/best_accuracy.json", "8a00410cb0d94a6b"},
+      {"scenarios/paper_table1.json", "61ea9d1dd5896304"},
+      {"scenarios/smoke.json", "fdc2335d816e5a61"},
+      {"scenarios/swarm3.json", "161b65ae6fe0d605"},
   };
   for (const auto& [file, digest] : files) {
     const Scenario s = load_scenario_file(testing::source_dir() / file);

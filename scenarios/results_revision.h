@@ -1,0 +1,19 @@
+#pragma once
+// The results revision: which code made a batch's runs. A build whose runs
+// differ from an older build's for the same scenario and seed (new random
+// streams, physics, behaviors, scoring) has a higher revision, and the
+// revision is part of every scenario digest (scenario_digest.h), so a results
+// folder, shard or sweep point made by another revision is refused on
+// resume or merge instead of silently mixing two kinds of runs. The test
+// ResultsRevision.PinnedRunsAreTheOnesThisRevisionMakes pins what this
+// revision's runs are; a change that fails it bumps the revision.
+//
+// 1: up to commit 4e1b647 (the filaments' noise from one generator).
+// 2: from 4e1b647 (four generator lanes, 256-layer ziggurat).
+// 3: the filaments' noise by the Box-Muller transform in single precision.
+
+namespace plume::scenarios {
+
+inline constexpr int kResultsRevision = 3;
+
+}  // namespace plume::scenarios
