@@ -1,10 +1,13 @@
 // Real runs on the pure world and vehicle cores, through the batch runner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <limits>
 
 #include "scenarios/batch_runner.h"
 #include "scenarios/scenario_loader.h"
+#include "scenarios/single_run.h"
 #include "test_paths.h"
 
 namespace plume::scenarios {
@@ -67,6 +70,42 @@ TEST(EndToEnd, SingleRunIsDeterministicAndTracesEveryStep) {
   for (const auto& d : v.declarations) EXPECT_LE(d.t_s, a.end_t_s);
   // Different runs see different plumes.
   EXPECT_FALSE(run_single(s, 1, run_seed_for(s, 1), {}) == run_single(s, 0, run_seed_for(s, 0), {}));
+}
+
+
+// The per-vehicle target is measured on swarm3_coop_own.json (README "Swarm"):
+// that rests on its runs being swarm3_coop.json's up to the first cooperative
+// declaration — every declaration and LCDP until then the same — after which
+// the vehicles fly on and their own declarators still declare.
+TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDeclaration) {
+  const Scenario on = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop.json");
+  const Scenario off = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop_own.json");
+  ASSERT_EQ(on.master_seed, off.master_seed);
+  int own_declarations_after = 0;
+  for (std::uint32_t run = 0; run < 4; ++run) {
+    const RunResult a = run_single(on, run, run_seed_for(on, run), {});
+    const RunResult b = run_single(off, run, run_seed_for(off, run), {});
+    double first_s = std::numeric_limits<double>::infinity();
+    for (const VehicleRunResult& v : a.vehicles)
+      for (const DeclarationRecord& d : v.declarations)
+        if (d.declarator == "swarm_siz_f") first_s = std::min(first_s, d.t_s);
+    ASSERT_TRUE(std::isfinite(first_s)) << "run " << run << ": no cooperative declaration";
+    ASSERT_EQ(a.vehicles.size(), b.vehicles.size());
+    for (std::size_t k = 0; k < a.vehicles.size(); ++k) {
+      auto until = [first_s](const auto& records) {
+        std::vector<std::decay_t<decltype(records.front())>> out;
+        for (const auto& r : records)
+          if (r.t_s <= first_s) out.push_back(r);
+        return out;
+      };
+      EXPECT_EQ(until(a.vehicles[k].declarations), until(b.vehicles[k].declarations)) << "run " << run << " " << a.vehicles[k].id;
+      EXPECT_EQ(until(a.vehicles[k].lcdps), until(b.vehicles[k].lcdps)) << "run " << run << " " << a.vehicles[k].id;
+      EXPECT_GE(b.vehicles[k].end_t_s, a.vehicles[k].end_t_s);
+      for (const DeclarationRecord& d : b.vehicles[k].declarations)
+        own_declarations_after += d.t_s > first_s && d.declarator != "swarm_siz_f";
+    }
+  }
+  EXPECT_GT(own_declarations_after, 0);  // the vehicles' own SIZ_T / SIZ_F go on declaring
 }
 
 }  // namespace

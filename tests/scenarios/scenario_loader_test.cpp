@@ -188,7 +188,8 @@ TEST(ScenarioLoader, ReportsEveryProblemAtOnce) {
 }
 
 TEST(ScenarioFiles, ShippedScenariosValidate) {
-  for (const char* name : {"paper_table1.json", "best_accuracy.json", "smoke.json", "swarm3.json", "swarm3_coop.json"}) {
+  for (const char* name : {"paper_table1.json", "best_accuracy.json", "smoke.json", "swarm3.json", "swarm3_coop.json",
+                           "swarm3_coop_own.json"}) {
     EXPECT_NO_THROW(load_scenario_file(testing::source_dir() / "scenarios" / name)) << name;
   }
 }
