@@ -10,7 +10,8 @@
 //
 // 1: up to commit 4e1b647 (the filaments' noise from one generator).
 // 2: from 4e1b647 (four generator lanes, 256-layer ziggurat).
-// 3: the filaments' noise by the Box-Muller transform in single precision.
+// 3: the filaments' noise by the Box-Muller transform in single precision,
+//    each coordinate's draws in a block of their own.
 
 namespace plume::scenarios {
 

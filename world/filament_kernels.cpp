@@ -18,7 +18,8 @@ struct Kernel {
   const double* xs;
   const double* ys;
   const double* zs;
-  const double* dw;
+  const double* dw;  // x draws at dw[i], y at dw[n + i], depth at dw[2 n + i]
+  std::size_t n;
   double dt_s, spread;
   double* x_out;
   double* y_out;
@@ -43,11 +44,11 @@ bool advect_scalar(const Kernel& k, std::size_t begin, std::size_t end) {
     const double w11 = tx * ty;
     const double u = w00 * k.u[c] + w10 * k.u[c + 1] + w01 * k.u[c + k.nx] + w11 * k.u[c + k.nx + 1];
     const double v = w00 * k.v[c] + w10 * k.v[c + 1] + w01 * k.v[c + k.nx] + w11 * k.v[c + k.nx + 1];
-    const double x = k.xs[i] + u * k.dt_s + k.spread * k.dw[kDraws * i];
-    const double y = k.ys[i] + v * k.dt_s + k.spread * k.dw[kDraws * i + 1];
+    const double x = k.xs[i] + u * k.dt_s + k.spread * k.dw[i];
+    const double y = k.ys[i] + v * k.dt_s + k.spread * k.dw[k.n + i];
     k.x_out[i] = x;
     k.y_out[i] = y;
-    k.z_out[i] = kDraws == 3 ? k.zs[i] + k.spread * k.dw[kDraws * i + 2] : k.zs[i];
+    k.z_out[i] = kDraws == 3 ? k.zs[i] + k.spread * k.dw[2 * k.n + i] : k.zs[i];
     left |= x < k.x_min || x > k.x_max || y < k.y_min || y > k.y_max;
   }
   return left;
@@ -72,8 +73,7 @@ __attribute__((target("avx2"))) inline __m256d bilinear4(const double* f, const 
   return _mm256_add_pd(s, _mm256_mul_pd(w11, f11));
 }
 
-// 4 filaments a lane group; the remainder one at a time. The noise of the 4
-// (kDraws interleaved per filament) is picked lane by lane.
+// 4 filaments a lane group; the remainder one at a time.
 template <int kDraws>
 __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n) {
   const __m256d one = _mm256_set1_pd(1.0);
@@ -102,16 +102,15 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
     const __m256d w01 = _mm256_mul_pd(sx, ty), w11 = _mm256_mul_pd(tx, ty);
     const __m256d u = bilinear4(k.u, cell, k.nx, w00, w10, w01, w11);
     const __m256d v = bilinear4(k.v, cell, k.nx, w00, w10, w01, w11);
-    const double* d = k.dw + kDraws * i;
     const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)),
-                                    _mm256_mul_pd(spread, _mm256_setr_pd(d[0], d[kDraws], d[2 * kDraws], d[3 * kDraws])));
+                                    _mm256_mul_pd(spread, _mm256_loadu_pd(k.dw + i)));
     const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)),
-                                    _mm256_mul_pd(spread, _mm256_setr_pd(d[1], d[kDraws + 1], d[2 * kDraws + 1], d[3 * kDraws + 1])));
+                                    _mm256_mul_pd(spread, _mm256_loadu_pd(k.dw + k.n + i)));
     _mm256_storeu_pd(k.x_out + i, x);
     _mm256_storeu_pd(k.y_out + i, y);
     const __m256d pz = _mm256_loadu_pd(k.zs + i);
-    _mm256_storeu_pd(k.z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, _mm256_setr_pd(d[2], d[kDraws + 2], d[2 * kDraws + 2], d[3 * kDraws + 2])))
-                                              : pz);
+    _mm256_storeu_pd(k.z_out + i,
+                     kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, _mm256_loadu_pd(k.dw + 2 * k.n + i))) : pz);
     left = _mm256_or_pd(left, _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x, x_min, _CMP_LT_OQ), _mm256_cmp_pd(x, x_max, _CMP_GT_OQ)),
                                            _mm256_or_pd(_mm256_cmp_pd(y, y_min, _CMP_LT_OQ), _mm256_cmp_pd(y, y_max, _CMP_GT_OQ))));
   }
@@ -203,6 +202,7 @@ bool advect_all(const GridSampler& grid, const Area& area, const double* xs, con
                  ys,
                  zs,
                  dw,
+                 n,
                  dt_s,
                  spread,
                  x_out,

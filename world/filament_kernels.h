@@ -13,8 +13,8 @@ namespace plume::world {
 // One Euler-Maruyama step of every live filament at once: p' = p + u(p) dt +
 // sigma dW, u bilinear in the flow grid, as if no filament left the area
 // (Filaments::step finishes the step from the first that did).
-// Filament i takes noise dw[draws * i ...]: x, y and, when draws == 3, depth
-// (draws == 2: depth is copied). Writes the moved positions to *_out and
+// Filament i takes noise dw[i] (x), dw[n + i] (y) and, when draws == 3,
+// dw[2 n + i] (depth; draws == 2: depth is copied). Writes the moved positions to *_out and
 // returns whether any lies outside `area`. The positions are bit-identical to
 // GridSampler::at followed by the same sums, whichever code runs: an AVX2
 // kernel (4 filaments at a time) when the processor has AVX2, portable code

@@ -51,7 +51,7 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   const Area area = area_;
   noise_rng_.fill(noise_.data(), draws * count_);
   // Fast path: move every filament at once. Up to the first that left, that is
-  // exactly the loop below (filament i takes noise draws i); from there on the
+  // exactly the loop below (filament i takes the noise of iteration i); from there on the
   // loop's swap-remove order decides which filament takes which draws, so the
   // loop finishes the step from that filament (about 1 step in 10 at the paper
   // profile has a removal).
@@ -77,17 +77,21 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   double* __restrict r_sq = r_sq_.data();
   double* __restrict birth = birth_.data();
   for (std::size_t k = 0; k < first_left; ++k) r_sq[k] = r0_sq + gamma * (t_end - birth[k]);
-  const double* __restrict dw = noise_.data() + draws * first_left;
+  // Iteration m takes the draws noise[m], noise[n + m], noise[2 n + m]
+  // (n = the live filaments at the step's start): up to the first removal m
+  // is the filament's index, as in advect_all.
+  const double* __restrict dw_x = noise_.data();
+  const double* __restrict dw_y = dw_x + count_;
+  const double* __restrict dw_z = dw_y + count_;
   std::size_t n = count_;
   std::size_t i = first_left;
-  while (i < n) {
+  for (std::size_t m = first_left; i < n; ++m) {
     // Euler-Maruyama: dp = u(p) dt + sigma dW, u horizontal; live filaments
     // are inside the area.
     const Eigen::Vector2d u = grid.at(xs[i], ys[i]);
-    const double x = xs[i] + u.x() * dt_s + spread * dw[0];
-    const double y = ys[i] + u.y() * dt_s + spread * dw[1];
-    const double z = vertical ? zs[i] + spread * dw[2] : zs[i];
-    dw += draws;
+    const double x = xs[i] + u.x() * dt_s + spread * dw_x[m];
+    const double y = ys[i] + u.y() * dt_s + spread * dw_y[m];
+    const double z = vertical ? zs[i] + spread * dw_z[m] : zs[i];
     if (x < area.x_min_m || x > area.x_max_m || y < area.y_min_m || y > area.y_max_m) {
       ++stats_.removed;
       stats_.residence_sum_s += t_end - birth[i];

@@ -52,9 +52,9 @@ TEST(FilamentKernels, MoveEqualsTheGridSamplerLoopBitForBit) {
       bool any_outside = false;
       for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d u = grid.at(c.x[i], c.y[i]);
-        const double x = c.x[i] + u.x() * dt + spread * c.dw[draws * i];
-        const double y = c.y[i] + u.y() * dt + spread * c.dw[draws * i + 1];
-        const double z = draws == 3 ? c.z[i] + spread * c.dw[draws * i + 2] : c.z[i];
+        const double x = c.x[i] + u.x() * dt + spread * c.dw[i];
+        const double y = c.y[i] + u.y() * dt + spread * c.dw[n + i];
+        const double z = draws == 3 ? c.z[i] + spread * c.dw[2 * n + i] : c.z[i];
         EXPECT_EQ(xo[i], x) << "draws " << draws << " n " << n << " i " << i;
         EXPECT_EQ(yo[i], y) << "draws " << draws << " n " << n << " i " << i;
         EXPECT_EQ(zo[i], z) << "draws " << draws << " n " << n << " i " << i;
