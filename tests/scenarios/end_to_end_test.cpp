@@ -92,14 +92,22 @@ TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDe
     ASSERT_TRUE(std::isfinite(first_s)) << "run " << run << ": no cooperative declaration";
     ASSERT_EQ(a.vehicles.size(), b.vehicles.size());
     for (std::size_t k = 0; k < a.vehicles.size(); ++k) {
-      auto until = [first_s](const auto& records) {
+      auto until = [](const auto& records, double t_s) {
         std::vector<std::decay_t<decltype(records.front())>> out;
         for (const auto& r : records)
-          if (r.t_s <= first_s) out.push_back(r);
+          if (r.t_s <= t_s) out.push_back(r);
         return out;
       };
-      EXPECT_EQ(until(a.vehicles[k].declarations), until(b.vehicles[k].declarations)) << "run " << run << " " << a.vehicles[k].id;
-      EXPECT_EQ(until(a.vehicles[k].lcdps), until(b.vehicles[k].lcdps)) << "run " << run << " " << a.vehicles[k].id;
+      // An LCDP is stamped with its last detection but recorded when Track-Out
+      // ends (track_in_hold_s + track_out_duration_s later), so one stamped
+      // just before the declaration may be recorded after it — or, with the
+      // switch, never.
+      const vehicles::MaintainPlumeParams& m = on.vehicles[k].agent.maintain_plume;
+      const double recorded_by_s = first_s - m.track_in_hold_s - m.track_out_duration_s - 1.0;
+      EXPECT_EQ(until(a.vehicles[k].declarations, first_s), until(b.vehicles[k].declarations, first_s))
+          << "run " << run << " " << a.vehicles[k].id;
+      EXPECT_EQ(until(a.vehicles[k].lcdps, recorded_by_s), until(b.vehicles[k].lcdps, recorded_by_s))
+          << "run " << run << " " << a.vehicles[k].id;
       EXPECT_GE(b.vehicles[k].end_t_s, a.vehicles[k].end_t_s);
       for (const DeclarationRecord& d : b.vehicles[k].declarations)
         own_declarations_after += d.t_s > first_s && d.declarator != "swarm_siz_f";
