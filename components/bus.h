@@ -93,6 +93,17 @@ class Bus {
   // who sent it.
   template <class T, class Handler>
   Subscriber<T> subscribe(const Topic<T>& topic, Handler&& handler) {
+    return subscribe_to_key(topic, std::string(), std::forward<Handler>(handler));
+  }
+
+  // subscribe() for a reader that needs the samples of one key only: those
+  // whose first member — every keyed topic's key (idl/README.md) — equals
+  // `key` (empty: every sample). A bus may still deliver other keys' samples
+  // (the in-process bus delivers all), so the handler keeps its own check;
+  // what a bus gains is not carrying them: on Fast DDS the writer sends this
+  // reader nothing of the others (dds/key_filter.h).
+  template <class T, class Handler>
+  Subscriber<T> subscribe_to_key(const Topic<T>& topic, const std::string& key, Handler&& handler) {
     using H = std::decay_t<Handler>;
     constexpr bool with_origin = std::is_invocable_v<const H&, const T&, const SampleOrigin&>;
     static_assert(with_origin || std::is_invocable_v<const H&, const T&>,
@@ -106,7 +117,7 @@ class Bus {
         h(*static_cast<const T*>(sample));
       }
     };
-    return Subscriber<T>(make_reader(topic.name, type_ops<T>(), topic.qos, std::move(erased)));
+    return Subscriber<T>(make_reader(topic.name, type_ops<T>(), topic.qos, key, std::move(erased)));
   }
 
   // The bus a component named `name` should use. On the in-process bus: a
@@ -138,6 +149,7 @@ class Bus {
   virtual std::shared_ptr<detail::ReaderImpl> make_reader(const std::string& topic,
                                                           const TypeOps& ops,
                                                           const TopicQos& qos,
+                                                          const std::string& key,
                                                           detail::ErasedHandler handler) = 0;
 };
 

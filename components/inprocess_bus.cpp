@@ -132,6 +132,7 @@ std::shared_ptr<detail::WriterImpl> InProcessBus::make_writer(const std::string&
 std::shared_ptr<detail::ReaderImpl> InProcessBus::make_reader(const std::string& topic,
                                                               const TypeOps& ops,
                                                               const TopicQos&,
+                                                              const std::string& /*key: every sample is delivered*/,
                                                               detail::ErasedHandler handler) {
   return std::make_shared<Reader>(topic_for(topic, ops), std::move(handler));
 }

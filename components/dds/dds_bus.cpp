@@ -5,12 +5,14 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -23,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "components/dds/key_filter.h"
 #include "components/dds/participant_pool.h"
 #include "components/dds/qos_mismatch.h"
 #include "components/dds/ros2_wire_type.h"
@@ -33,6 +36,9 @@ namespace plume::components {
 namespace fdds = eprosima::fastdds::dds;
 
 namespace {
+
+// Readers a writer evaluates key filters for (the profiles' 256 instances).
+constexpr std::uint32_t kMaxFilteringReaders = 256;
 
 // Keyless (ROS 2 mode) topics have one instance: their profiles hold as
 // many samples in it as keyed ones hold in all instances (plume_profiles.xml).
@@ -64,6 +70,20 @@ fdds::Topic& topic_on(fdds::DomainParticipant& participant, const std::string& w
   auto* topic = participant.create_topic(wire_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (!topic) throw std::runtime_error("cannot create DDS topic " + wire_name);
   return *topic;
+}
+
+// The reader's view of `topic` that passes only samples of `key`
+// (dds/key_filter.h). Like topics, one per participant and key, kept.
+fdds::TopicDescription& keyed_view(fdds::DomainParticipant& participant, fdds::Topic& topic,
+                                   const std::string& key) {
+  static std::mutex m;
+  std::lock_guard<std::mutex> lock(m);
+  const std::string name = topic.get_name() + "|key=" + key;
+  if (auto* existing = participant.lookup_topicdescription(name)) return *existing;
+  auto* view = participant.create_contentfilteredtopic(name, &topic, dds::kKeyFilterExpression, {key},
+                                                       dds::kKeyFilterClass);
+  if (!view) throw std::runtime_error("cannot create the DDS key filter of " + topic.get_name() + " for " + key);
+  return *view;
 }
 
 }  // namespace
@@ -290,20 +310,31 @@ std::string DdsBus::wire_topic_name(const std::string& topic) const {
 std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic,
                                                         const TypeOps& ops, const TopicQos& qos) {
   auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
-  auto* writer = impl_->publisher->create_datawriter_with_profile(&t, profile_for(qos, options_.ros2_naming));
+  const char* profile = profile_for(qos, options_.ros2_naming);
+  fdds::DataWriterQos writer_qos;
+  if (impl_->publisher->get_datawriter_qos_from_profile(profile, writer_qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(std::string("no Fast DDS data writer profile ") + profile);
+  }
+  // Fast DDS filters for at most 32 readers a writer by default; a swarm
+  // may hold 64 vehicles (scenario.schema.json), each with its key filter.
+  // Not settable in the XML of Fast DDS 2.9.
+  writer_qos.writer_resource_limits().reader_filters_allocation.maximum = kMaxFilteringReaders;
+  auto* writer = impl_->publisher->create_datawriter(&t, writer_qos);
   if (!writer) throw std::runtime_error("cannot create DDS writer on " + t.get_name());
   return std::make_shared<DdsWriter>(impl_, writer);
 }
 
 std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic,
                                                         const TypeOps& ops, const TopicQos& qos,
+                                                        const std::string& key,
                                                         detail::ErasedHandler handler) {
   auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
+  fdds::TopicDescription& read_from = key.empty() ? t : keyed_view(*impl_->participant, t, key);
   auto state = std::make_unique<Impl::ReaderState>();
   const bool on_transport = impl_->delivery == DdsDelivery::kTransportThread;
   state->listener.impl = impl_.get();
   state->reader = impl_->subscriber->create_datareader_with_profile(
-      &t, profile_for(qos, options_.ros2_naming), on_transport ? &state->listener : nullptr,
+      &read_from, profile_for(qos, options_.ros2_naming), on_transport ? &state->listener : nullptr,
       on_transport ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
   if (!state->reader) throw std::runtime_error("cannot create DDS reader on " + t.get_name());
   state->ops = &ops;

@@ -58,7 +58,7 @@ class DdsBus final : public Bus {
   std::shared_ptr<detail::WriterImpl> make_writer(const std::string& topic, const TypeOps& ops,
                                                   const TopicQos& qos) override;
   std::shared_ptr<detail::ReaderImpl> make_reader(const std::string& topic, const TypeOps& ops,
-                                                  const TopicQos& qos,
+                                                  const TopicQos& qos, const std::string& key,
                                                   detail::ErasedHandler handler) override;
 
  private:

@@ -97,7 +97,10 @@ bool spin_supervised(components::Bus& bus, const std::vector<components::Compone
     const auto now = Clock::now();
     for (auto* c : components) c->step(now);
     if (until.finished()) break;
-    if (bus.spin_once(std::chrono::microseconds(2000)) > 0) {
+    // Samples end the wait at once; the timeout only paces the silence
+    // checks, so it is long: each expiry wakes the process (with 2 ms, the
+    // 33 processes of a 32-vehicle run woke 16 000 times a second for nothing).
+    if (bus.spin_once(std::chrono::microseconds(50000)) > 0) {
       heard = true;
       last = Clock::now();
     } else if (Clock::now() - last > seconds(heard ? a.silence_timeout_s : a.startup_timeout_s)) {

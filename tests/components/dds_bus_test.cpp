@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -85,6 +86,68 @@ TEST(DdsBus, LateJoiningReaderGetsTransientLocalSample) {
   ASSERT_TRUE(spin_both(writer_bus, reader_bus, [&] { return !got.empty(); }));
   EXPECT_EQ(got[0].run_id().to_string(), "paper_table1/42");
   EXPECT_EQ(got[0].run_seed(), 0xfeedbeefULL);
+}
+
+// A reader of one key gets exactly that key's samples, in order, whether the
+// writer filtered them or not; a plain reader on the same topic still gets
+// every sample; two readers of one key on one participant share its filter.
+void expect_keyed_readers_get_their_key_only(bool ros2, std::uint32_t domain) {
+  DdsBusOptions options;
+  options.domain_id = domain;
+  options.ros2_naming = ros2;
+  DdsBus writer_bus(options), keyed_bus(options), other_bus(options);
+  const Topic<msg::LcdpEvent> events{"plume/test_keyed"};
+  struct Got {
+    std::vector<std::string> ids;
+    std::vector<std::uint32_t> indices;
+  };
+  auto record = [](Got& g) {
+    return [&g](const msg::LcdpEvent& e) {
+      g.ids.push_back(e.vehicle_id().to_string());
+      g.indices.push_back(e.index());
+    };
+  };
+  Got auv1, auv1_again, auv2, all;
+  auto r1 = keyed_bus.subscribe_to_key(events, "auv1", record(auv1));
+  auto r1b = other_bus.subscribe_to_key(events, "auv1", record(auv1_again));
+  auto r2 = other_bus.subscribe_to_key(events, "auv2", record(auv2));
+  auto ra = other_bus.subscribe(events, record(all));
+  auto w = writer_bus.advertise(events);
+  ASSERT_TRUE(spin_both(writer_bus, other_bus, [&] { return w.matched_readers() == 4; }));
+  constexpr std::uint32_t kSamples = 300;
+  const char* ids[] = {"auv1", "auv2", "auv3"};
+  for (std::uint32_t i = 0; i < kSamples; ++i) {
+    msg::LcdpEvent e;
+    e.vehicle_id(ids[i % 3]);
+    e.index(i);
+    w.publish(e);
+    if (i % 10 == 9) {
+      keyed_bus.spin_once(std::chrono::microseconds(0));
+      other_bus.spin_once(std::chrono::microseconds(200));
+    }
+  }
+  ASSERT_TRUE(spin_both(keyed_bus, other_bus, [&] {
+    return all.indices.size() >= kSamples && auv1.indices.size() >= kSamples / 3 &&
+           auv1_again.indices.size() >= kSamples / 3 && auv2.indices.size() >= kSamples / 3;
+  })) << all.indices.size() << " " << auv1.indices.size() << " " << auv2.indices.size();
+  spin_both(keyed_bus, other_bus, [] { return false; }, 200ms);  // nothing more may come
+  EXPECT_EQ(all.indices.size(), kSamples);
+  for (const Got* g : {&auv1, &auv1_again, &auv2}) {
+    ASSERT_EQ(g->indices.size(), kSamples / 3);
+    const std::uint32_t first = g == &auv2 ? 1 : 0;
+    for (std::uint32_t k = 0; k < kSamples / 3; ++k) {
+      EXPECT_EQ(g->indices[k], first + 3 * k);
+      EXPECT_EQ(g->ids[k], ids[first]);
+    }
+  }
+}
+
+TEST(DdsBus, ReaderOfOneKeyGetsThatKeysSamplesOnly) {
+  expect_keyed_readers_get_their_key_only(false, testing::test_domain_id(4));
+}
+
+TEST(DdsBus, ReaderOfOneKeyGetsThatKeysSamplesOnlyWithRos2Naming) {
+  expect_keyed_readers_get_their_key_only(true, testing::test_domain_id(5));
 }
 
 TEST(DdsBus, Ros2NamingPrefixesTopics) {

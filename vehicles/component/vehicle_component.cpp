@@ -33,10 +33,11 @@ VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig 
       declaration_out_(bus.advertise(topics::kSourceDeclaration)),
       info_in_(bus.subscribe(topics::kRunInfo,
                              [this](const msg::RunInfo& i, const components::SampleOrigin& o) { on_info(i, o); })),
-      reading_in_(bus.subscribe(topics::kSensorReading, [this](const msg::SensorReading& r,
-                                                               const components::SampleOrigin& o) {
-        on_reading(r, o);
-      })),
+      // Its own readings only: over DDS the world then sends it no other vehicle's.
+      reading_in_(bus.subscribe_to_key(topics::kSensorReading, config_.id,
+                                       [this](const msg::SensorReading& r, const components::SampleOrigin& o) {
+                                         on_reading(r, o);
+                                       })),
       status_in_(bus.subscribe(topics::kRunStatus, [this](const msg::RunStatus& s, const components::SampleOrigin& o) {
         if (!config_.run_id.empty() && s.run_id() != config_.run_id.c_str()) return;
         // Before its RunInfo a status can only be the world's "waiting": nothing to act on.

@@ -19,6 +19,13 @@
                     reader keeps all until taken; the writer keeps the last 32
                     per instance (lock-step has one in flight per vehicle) so
                     unacknowledged samples cannot fill the shared-memory segment.
+                    nackSupressionDuration 10 ms: with Fast DDS's 0 every sample
+                    sent to a reader wakes the writer's event thread at once (a
+                    timer per reader, restarted per sample); with 10 ms a timer
+                    already armed is left alone, which halved the context
+                    switches of a 10-vehicle run (docs/dds_delivery.md). A NACK
+                    for a sample sent less than 10 ms ago is ignored; the
+                    reader repeats it on the next heartbeat (100 ms).
     plume_latched   reliable, transient-local: RunInfo, RunStatus, VehicleAnnounce,
                     for late joiners. The writer keeps its last sample; the
                     reader keeps all until taken: of several announces matched
@@ -108,6 +115,7 @@
       </topic>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration>
       </times>
     </data_writer>
     <data_reader profile_name="plume_reliable">
@@ -174,6 +182,7 @@
       </topic>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration>
       </times>
     </data_writer>
     <data_reader profile_name="plume_reliable_keyless">
