@@ -3,6 +3,7 @@
 // two processes over Fast DDS shared memory, without and with DDS Security
 // (authenticated, access-controlled, payloads AES-GCM encrypted or signed).
 //   build/bin/bench_components --benchmark_filter=Lockstep
+// (round_trip_floor_bench.cpp has the floor and the parts of such a round.)
 // A DDS variant whose peer does not come up fails with the reason
 // (SkipWithError) after 30 s instead of hanging.
 
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "components/component.h"
@@ -76,6 +78,18 @@ std::uint32_t next_bench_domain() {
   return pc::testing::test_domain_id(31 + calls++);
 }
 
+// CPU seconds and context switches (voluntary and not) of this process so far.
+struct ProcessUsage {
+  double cpu_s = 0;
+  double switches = 0;
+};
+ProcessUsage process_usage() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return {u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6,
+          static_cast<double>(u.ru_nvcsw + u.ru_nivcsw)};
+}
+
 constexpr std::uint32_t kWarmupRounds = 50;
 constexpr auto kWarmupLimit = std::chrono::seconds(30);
 constexpr auto kRoundLimit = std::chrono::seconds(5);
@@ -137,6 +151,7 @@ void lockstep_round_dds(benchmark::State& state, int security, pc::DdsDelivery d
   // exactly as many rounds as iterations (to within one wait of 1 ms).
   const std::uint32_t first = ticker.rounds_completed();
   std::uint32_t iteration = 0;
+  const ProcessUsage usage_before = process_usage();
   for (auto _ : state) {
     const auto target = first + ++iteration;
     const auto round_started = pc::Component::Clock::now();
@@ -153,6 +168,12 @@ void lockstep_round_dds(benchmark::State& state, int security, pc::DdsDelivery d
       break;
     }
   }
+  const ProcessUsage usage_after = process_usage();
+  const double rounds = static_cast<double>(ticker.rounds_completed() - first);
+  // This (the master's) process only, all its threads: the least is one
+  // wake-up a round, its receive thread's as the answer lands.
+  state.counters["cpu_us_per_round"] = (usage_after.cpu_s - usage_before.cpu_s) * 1e6 / rounds;
+  state.counters["switches_per_round"] = (usage_after.switches - usage_before.switches) / rounds;
   state.counters["rounds"] = ticker.rounds_completed();
   state.counters["samples_per_round"] = static_cast<double>(state.range(0));
   end_peer(bus, peer);

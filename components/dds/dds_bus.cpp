@@ -17,6 +17,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -37,8 +38,16 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-// Readers a writer evaluates key filters for (the profiles' 256 instances).
+// Readers a writer evaluates key filters for when it does (the profiles' 256 instances).
 constexpr std::uint32_t kMaxFilteringReaders = 256;
+
+bool writer_filters_enabled() {
+  static const bool on = [] {
+    const char* v = std::getenv("PLUME_DDS_WRITER_FILTERS");
+    return v != nullptr && std::string(v) == "1";
+  }();
+  return on;
+}
 
 // Keyless (ROS 2 mode) topics have one instance: their profiles hold as
 // many samples in it as keyed ones hold in all instances (plume_profiles.xml).
@@ -315,10 +324,13 @@ std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic
   if (impl_->publisher->get_datawriter_qos_from_profile(profile, writer_qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(std::string("no Fast DDS data writer profile ") + profile);
   }
-  // Fast DDS filters for at most 32 readers a writer by default; a swarm
-  // may hold 64 vehicles (scenario.schema.json), each with its key filter.
-  // Not settable in the XML of Fast DDS 2.9.
-  writer_qos.writer_resource_limits().reader_filters_allocation.maximum = kMaxFilteringReaders;
+  // Writers leave readers' key filters to the readers (Fast DDS's default is
+  // to filter for up to 32 readers): filtering in the world's SensorReading
+  // writer cut a 10-vehicle round's messages from N^2 to 2N, but with 31 or
+  // 32 vehicles Fast DDS 2.9.1 stopped delivering to every vehicle after 100
+  // to 300 rounds (docs/dds_delivery.md). PLUME_DDS_WRITER_FILTERS=1
+  // turns it on, for measuring.
+  writer_qos.writer_resource_limits().reader_filters_allocation.maximum = writer_filters_enabled() ? kMaxFilteringReaders : 0;
   auto* writer = impl_->publisher->create_datawriter(&t, writer_qos);
   if (!writer) throw std::runtime_error("cannot create DDS writer on " + t.get_name());
   return std::make_shared<DdsWriter>(impl_, writer);
