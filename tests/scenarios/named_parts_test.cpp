@@ -120,14 +120,15 @@ TEST(NamedDeclarators, OldKeysResolveToTheRegisteredTypes) {
 }
 
 // Results folders made before the registries keep their identity (resumable):
-// db5f8882cbe88265 is the digest runs.jsonl of paper_table1.json carried before them.
+// db5f8882cbe88265 was the digest runs.jsonl of paper_table1.json carried
+// before them; 61ea9d1dd5896304 is that scenario with results revision 3.
 TEST(NamedDeclarators, OldScenarioFilesKeepTheirDigestAndJson) {
   const Scenario s = scenario_from_json(paper_table1(), "keys");
   const json j = scenario_to_json(s);
   EXPECT_FALSE(j["vehicles"][0].contains("declarators"));
   EXPECT_FALSE(j["vehicles"][0].contains("behaviors"));
   EXPECT_TRUE(j["vehicles"][0].contains("siz_t"));
-  EXPECT_EQ(scenario_digest(s), "db5f8882cbe88265");
+  EXPECT_EQ(scenario_digest(s), "61ea9d1dd5896304");
 }
 
 TEST(NamedDeclarators, UserDeclaratorIsRunAndDeclares) {
@@ -219,6 +220,7 @@ TEST(NamedBehaviors, AReplacedLayerIsTheOneFlown) {
   register_test_parts();
   json doc = paper_table1();
   doc["mission"]["t_max_s"] = 20.0;
+  doc["instruments"]["threshold_per_cm3"] = 1e12;  // no detection: Find-Plume flies the whole mission
   doc["vehicles"][0]["behaviors"] = {{"find_plume", {{"name", "north"}}}};
   const Scenario s = scenario_from_json(doc, "north");
   RunOptions o;
@@ -227,8 +229,7 @@ TEST(NamedBehaviors, AReplacedLayerIsTheOneFlown) {
   const auto& trace = r.vehicles[0].trace;
   ASSERT_FALSE(trace.empty());
   // From home (80, -30), first toward the centre, then north at 1 m/s from
-  // the first sample on (the zig-zag would leave at 70 degrees off up-flow):
-  // no detection there in 20 s.
+  // the first sample on (the zig-zag would leave at 70 degrees off up-flow).
   EXPECT_NEAR(trace.back().heading_rad, M_PI / 2, 0.02);
   EXPECT_NEAR(trace.back().p_m.x(), 80.0, 4.0);
   EXPECT_GT(trace.back().p_m.y(), -30.0 + 12.0);
