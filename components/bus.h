@@ -100,8 +100,8 @@ class Bus {
   // whose first member — every keyed topic's key (idl/README.md) — equals
   // `key` (empty: every sample). A bus may still deliver other keys' samples
   // (the in-process bus delivers all), so the handler keeps its own check;
-  // what a bus gains is not carrying them: on Fast DDS the writer sends this
-  // reader nothing of the others (dds/key_filter.h).
+  // what a bus gains is not handling them: Fast DDS drops them in the reader,
+  // before its history, the listener and the handler (dds/key_filter.h).
   template <class T, class Handler>
   Subscriber<T> subscribe_to_key(const Topic<T>& topic, const std::string& key, Handler&& handler) {
     using H = std::decay_t<Handler>;

@@ -3,10 +3,10 @@
 // topic of the wire contract leads with its key, a bounded string
 // (idl/README.md), so the filter reads that string straight from the CDR
 // payload — no deserialization, no type object. Registered on every
-// participant of the pool, it runs where Fast DDS evaluates a reader's
-// filter: in the writer, which then sends that reader nothing of the other
-// keys (a vehicle's SensorReading reader gets its own readings, not every
-// vehicle's), and in the reader for writers that do not filter.
+// participant of the pool. Fast DDS runs it in the reader, before a sample
+// reaches the history and the listener (a vehicle's SensorReading reader
+// handles its own readings, not every vehicle's); our writers do not run
+// it for their readers (dds_bus.cpp says why).
 //
 // It only ever drops a sample it can read and prove to be of another key: a
 // payload it cannot read (another encoding, truncated) passes, and the

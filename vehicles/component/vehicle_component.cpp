@@ -33,7 +33,7 @@ VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig 
       declaration_out_(bus.advertise(topics::kSourceDeclaration)),
       info_in_(bus.subscribe(topics::kRunInfo,
                              [this](const msg::RunInfo& i, const components::SampleOrigin& o) { on_info(i, o); })),
-      // Its own readings only: over DDS the world then sends it no other vehicle's.
+      // Its own readings only: over DDS the others are dropped before the handler.
       reading_in_(bus.subscribe_to_key(topics::kSensorReading, config_.id,
                                        [this](const msg::SensorReading& r, const components::SampleOrigin& o) {
                                          on_reading(r, o);
