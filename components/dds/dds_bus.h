@@ -1,9 +1,11 @@
 #pragma once
 // The Fast DDS bus: the same ports as the in-process bus, carried by Fast DDS
 // 2.9 between processes and hosts. One DomainParticipant per process and
-// domain, reused by every DdsBus on it (participant_pool.h). Handlers run on
-// the thread that calls spin_once(), never on Fast DDS's own threads, so a
-// component is single-threaded whichever bus it is on.
+// domain, reused by every DdsBus on it (participant_pool.h). Handlers run one
+// at a time, never two at once: with DdsDelivery::kWaitSet on the thread that
+// calls spin_once(); with kTransportThread on Fast DDS's receive thread while
+// the owner waits in spin_once() (dds_delivery.h, docs/dds_delivery.md). So a
+// component is single-threaded in effect whichever bus it is on.
 
 #include <cstdint>
 #include <memory>
