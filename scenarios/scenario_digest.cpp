@@ -15,7 +15,10 @@ std::string scenario_digest(const Scenario& scenario) {
   j.erase("expect");  // what a batch is judged by does not change its runs
   j["results_revision"] = kResultsRevision;  // the code that makes the runs
   // nlohmann::json keeps object keys sorted, so equal scenarios dump equally.
-  const std::string text = j.dump();
+  return fnv1a_hex(j.dump());
+}
+
+std::string fnv1a_hex(std::string_view text) {
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis
   for (const unsigned char c : text) {
     h ^= c;

@@ -6,11 +6,15 @@
 // against mixing by mistake; it is no defence against forgery.
 
 #include <string>
+#include <string_view>
 
 #include "scenarios/scenario.h"
 
 namespace plume::scenarios {
 
 std::string scenario_digest(const Scenario& scenario);
+
+// 16 hex digits of FNV-1a (64 bit) of `text`: the digest's hash.
+std::string fnv1a_hex(std::string_view text);
 
 }  // namespace plume::scenarios

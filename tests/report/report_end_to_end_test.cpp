@@ -8,10 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
 #include "report_test_util.h"
 #include "scenarios/batch_runner.h"
+#include "scenarios/results_runs.h"
 #include "scenarios/report/report.h"
 #include "scenarios/scenario_loader.h"
 
@@ -70,13 +69,11 @@ std::vector<std::string> figures_of(const std::string& html) {
 // Declarations (success or spurious: a position) in runs.jsonl, of run
 // `run` (all runs when negative) and declarator `declarator` (all when empty).
 std::size_t declared(const fs::path& dir, int run, const std::string& declarator) {
-  std::ifstream in(dir / "runs.jsonl");
   std::size_t n = 0;
-  for (std::string line; std::getline(in, line);) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    if (run >= 0 && j.at("run").get<int>() != run) continue;
-    if (!declarator.empty() && j.at("declarator") != declarator) continue;
-    n += !j.at("x_m").is_null();
+  for (const Score& s : read_runs_jsonl(dir / "runs.jsonl").scores) {
+    if (run >= 0 && s.run != static_cast<std::uint32_t>(run)) continue;
+    if (!declarator.empty() && s.declarator != declarator) continue;
+    n += s.x_m.has_value();
   }
   return n;
 }

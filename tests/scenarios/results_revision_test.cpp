@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -25,7 +24,7 @@ namespace {
 
 using json = nlohmann::json;
 
-// FNV-1a over the runs.jsonl lines of runs [0, runs) of a shipped scenario
+// FNV-1a (scenario_digest.h) over the runs.jsonl lines of runs [0, runs) of a shipped scenario
 // cut to a mission of t_max_s.
 std::string lines_digest(const char* file, double t_max_s, std::uint32_t runs) {
   std::ifstream in(testing::source_dir() / "scenarios" / file);
@@ -33,21 +32,16 @@ std::string lines_digest(const char* file, double t_max_s, std::uint32_t runs) {
   doc["mission"]["t_max_s"] = t_max_s;
   const Scenario s = scenario_from_json(doc, file);
   const LineIdentity identity{"-", s.master_seed};  // the lines, not the digest
-  std::uint64_t h = 14695981039346656037ULL;
+  std::string lines;
   std::size_t declared = 0;
   for (std::uint32_t i = 0; i < runs; ++i) {
     for (const Score& score : score_run(scoring_params(s), run_single(s, i, run_seed_for(s, i), {}))) {
       declared += score.outcome == Outcome::kSuccess;
-      for (const unsigned char c : score_to_json_line(score, identity) + "\n") {
-        h ^= c;
-        h *= 1099511628211ULL;
-      }
+      lines += score_to_json_line(score, identity) + "\n";
     }
   }
   EXPECT_GT(declared, 0u) << file << ": pinned runs that declare nothing would pin little";
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return fnv1a_hex(lines);
 }
 
 TEST(ResultsRevision, PinnedRunsAreTheOnesThisRevisionMakes) {
