@@ -18,7 +18,7 @@ struct Kernel {
   const double* xs;
   const double* ys;
   const double* zs;
-  const double* dw;  // x draws at dw[i], y at dw[n + i], depth at dw[2 n + i]
+  const float* dw;  // x draws at dw[i], y at dw[n + i], depth at dw[2 n + i]; widened exactly
   std::size_t n;
   double dt_s, spread;
   double* x_out;
@@ -73,6 +73,9 @@ __attribute__((target("avx2"))) inline __m256d bilinear4(const double* f, const 
   return _mm256_add_pd(s, _mm256_mul_pd(w11, f11));
 }
 
+// Four single-precision draws as doubles (exact).
+__attribute__((target("avx2"))) inline __m256d widen4(const float* p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
+
 // 4 filaments a lane group; the remainder one at a time.
 template <int kDraws>
 __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n) {
@@ -103,14 +106,14 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
     const __m256d u = bilinear4(k.u, cell, k.nx, w00, w10, w01, w11);
     const __m256d v = bilinear4(k.v, cell, k.nx, w00, w10, w01, w11);
     const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)),
-                                    _mm256_mul_pd(spread, _mm256_loadu_pd(k.dw + i)));
+                                    _mm256_mul_pd(spread, widen4(k.dw + i)));
     const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)),
-                                    _mm256_mul_pd(spread, _mm256_loadu_pd(k.dw + k.n + i)));
+                                    _mm256_mul_pd(spread, widen4(k.dw + k.n + i)));
     _mm256_storeu_pd(k.x_out + i, x);
     _mm256_storeu_pd(k.y_out + i, y);
     const __m256d pz = _mm256_loadu_pd(k.zs + i);
     _mm256_storeu_pd(k.z_out + i,
-                     kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, _mm256_loadu_pd(k.dw + 2 * k.n + i))) : pz);
+                     kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, widen4(k.dw + 2 * k.n + i))) : pz);
     left = _mm256_or_pd(left, _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x, x_min, _CMP_LT_OQ), _mm256_cmp_pd(x, x_max, _CMP_GT_OQ)),
                                            _mm256_or_pd(_mm256_cmp_pd(y, y_min, _CMP_LT_OQ), _mm256_cmp_pd(y, y_max, _CMP_GT_OQ))));
   }
@@ -183,7 +186,7 @@ bool dispatch(const Kernel& k, std::size_t n) {
 }  // namespace
 
 bool advect_all(const GridSampler& grid, const Area& area, const double* xs, const double* ys, const double* zs,
-                const double* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
+                const float* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
                 double* y_out, double* z_out) {
   const Kernel k{grid.u,
                  grid.v,

@@ -21,7 +21,7 @@ namespace plume::world {
 // otherwise; neither fuses a multiply with an add. (Kernels with vector
 // gathers, AVX2 and AVX-512, measured slower: world/README.md "Measured speed".)
 bool advect_all(const GridSampler& grid, const Area& area, const double* xs, const double* ys, const double* zs,
-                const double* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
+                const float* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
                 double* y_out, double* z_out);
 
 // Sum over filaments i with d_i^2 < c_sq r_sq_i of exp(-d_i^2 / (2 r_sq_i)) /

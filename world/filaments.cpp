@@ -80,9 +80,9 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   // Iteration m takes the draws noise[m], noise[n + m], noise[2 n + m]
   // (n = the live filaments at the step's start): up to the first removal m
   // is the filament's index, as in advect_all.
-  const double* __restrict dw_x = noise_.data();
-  const double* __restrict dw_y = dw_x + count_;
-  const double* __restrict dw_z = dw_y + count_;
+  const float* __restrict dw_x = noise_.data();
+  const float* __restrict dw_y = dw_x + count_;
+  const float* __restrict dw_z = dw_y + count_;
   std::size_t n = count_;
   std::size_t i = first_left;
   for (std::size_t m = first_left; i < n; ++m) {

@@ -83,7 +83,7 @@ class Filaments {
   std::vector<double> moved_x_;  // the step's new positions before removals (swapped with x_ etc.)
   std::vector<double> moved_y_;
   std::vector<double> moved_depth_;
-  std::vector<double> noise_;  // a step's N(0, 1) draws: n for x, n for y, n for depth (k3d), n live filaments
+  std::vector<float> noise_;  // a step's N(0, 1) draws: n for x, n for y, n for depth (k3d), n live filaments
   FilamentStats stats_;
 };
 

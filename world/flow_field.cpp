@@ -56,10 +56,14 @@ FlowField::FlowField(const FlowParams& params, const Area& area, std::uint64_t s
       dy_(area.height_m() / static_cast<double>(params.nodes_y - 1)),
       inv_dx_(1.0 / dx_),
       inv_dy_(1.0 / dy_),
+      fraction_x_(nx_),
+      fraction_y_(ny_),
       u_(nx_ * ny_),
       v_(nx_ * ny_),
       u_next_(nx_ * ny_),
       v_next_(nx_ * ny_) {
+  for (std::size_t i = 0; i < nx_; ++i) fraction_x_[i] = static_cast<double>(i) / static_cast<double>(nx_ - 1);
+  for (std::size_t j = 0; j < ny_; ++j) fraction_y_[j] = static_cast<double>(j) / static_cast<double>(ny_ - 1);
   for (auto& n : noise_) {
     n = ColouredNoise(params.noise_gain_m_per_sqrt_s, params.noise_damping, params.noise_bandwidth_radps);
     n.reset_stationary(rng_);
@@ -70,9 +74,9 @@ FlowField::FlowField(const FlowParams& params, const Area& area, std::uint64_t s
   }
   // Start from the bilinear blend of the corners, which matches the edges.
   for (std::size_t j = 0; j < ny_; ++j) {
-    const double ty = static_cast<double>(j) / static_cast<double>(ny_ - 1);
+    const double ty = fraction_y_[j];
     for (std::size_t i = 0; i < nx_; ++i) {
-      const double tx = static_cast<double>(i) / static_cast<double>(nx_ - 1);
+      const double tx = fraction_x_[i];
       const double w[4] = {(1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty};
       double u = 0.0;
       double v = 0.0;
@@ -93,14 +97,14 @@ void FlowField::write_edges(std::vector<double>& u, std::vector<double>& v) cons
   // Corners: 0 = (x_min, y_min), 1 = (x_max, y_min), 2 = (x_min, y_max), 3 = (x_max, y_max).
   const std::size_t top = (ny_ - 1) * nx_;
   for (std::size_t i = 0; i < nx_; ++i) {
-    const double t = static_cast<double>(i) / static_cast<double>(nx_ - 1);
+    const double t = fraction_x_[i];
     u[i] = corner_u_[0] + t * (corner_u_[1] - corner_u_[0]);
     v[i] = corner_v_[0] + t * (corner_v_[1] - corner_v_[0]);
     u[top + i] = corner_u_[2] + t * (corner_u_[3] - corner_u_[2]);
     v[top + i] = corner_v_[2] + t * (corner_v_[3] - corner_v_[2]);
   }
   for (std::size_t j = 1; j + 1 < ny_; ++j) {
-    const double t = static_cast<double>(j) / static_cast<double>(ny_ - 1);
+    const double t = fraction_y_[j];
     const std::size_t left = j * nx_;
     const std::size_t right = left + nx_ - 1;
     u[left] = corner_u_[0] + t * (corner_u_[2] - corner_u_[0]);

@@ -122,6 +122,10 @@ class FlowField {
   std::array<ColouredNoise, 8> noise_;
   std::array<double, 4> corner_u_{};
   std::array<double, 4> corner_v_{};
+  // i / (nx - 1) and j / (ny - 1): a node's place between its edge's corners,
+  // computed once (write_edges runs twice a step).
+  std::vector<double> fraction_x_;
+  std::vector<double> fraction_y_;
   std::vector<double> u_;
   std::vector<double> v_;
   std::vector<double> u_next_;

@@ -65,9 +65,8 @@ __attribute__((target("avx2"))) void lanes_avx2(Lanes& s, std::uint64_t* words, 
 using F8 = float __attribute__((vector_size(32)));
 using I8 = std::int32_t __attribute__((vector_size(32)));
 using U8 = std::uint32_t __attribute__((vector_size(32)));
-using D4 = double __attribute__((vector_size(32)));
 using U8InMemory = std::uint32_t __attribute__((vector_size(32), aligned(8), may_alias));
-using D4InMemory = double __attribute__((vector_size(32), aligned(8), may_alias));
+using F8InMemory = float __attribute__((vector_size(32), aligned(4), may_alias));
 
 constexpr float kLn2Hi = 0.693145751953125f;          // ln 2 to 16 bits: e * kLn2Hi is exact for |e| < 2^8
 constexpr float kLn2Lo = 1.42860682030941723212e-6f;  // ln 2 - kLn2Hi
@@ -117,15 +116,10 @@ __attribute__((always_inline)) inline void cos_sin_turn(const U8& b, F8& c, F8& 
   s = (F8)((I8)s0 ^ ((q & 2) << 30));
 }
 
-__attribute__((always_inline)) inline void store_as_doubles(const F8& z, double* out) {
-  *reinterpret_cast<D4InMemory*>(out) = __builtin_convertvector(__builtin_shufflevector(z, z, 0, 1, 2, 3), D4);
-  *reinterpret_cast<D4InMemory*>(out + 4) = __builtin_convertvector(__builtin_shufflevector(z, z, 4, 5, 6, 7), D4);
-}
-
 // Box-Muller (1958) on 8 pairs: radius from the 32-bit halves of words[0..4)
 // (low half first: x86-64 is little-endian), angle from those of
 // words[4..8); out[k] = r_k cos theta_k, out[8 + k] = r_k sin theta_k.
-__attribute__((always_inline)) inline void box_muller(const std::uint64_t* words, double* out) {
+__attribute__((always_inline)) inline void box_muller(const std::uint64_t* words, float* out) {
   const U8 a = *reinterpret_cast<const U8InMemory*>(words);
   const U8 b = *reinterpret_cast<const U8InMemory*>(words + 4);
   F8 r2;
@@ -134,24 +128,24 @@ __attribute__((always_inline)) inline void box_muller(const std::uint64_t* words
   for (int k = 0; k < 8; ++k) r[k] = __builtin_sqrtf(r2[k]);  // one vector square root (-fno-math-errno)
   F8 c, s;
   cos_sin_turn(b, c, s);
-  store_as_doubles(r * c, out);
-  store_as_doubles(r * s, out + 8);
+  *reinterpret_cast<F8InMemory*>(out) = r * c;
+  *reinterpret_cast<F8InMemory*>(out + 8) = r * s;
 }
 
 // 16 draws per 8 words, for whole groups.
 __attribute__((always_inline)) inline void transform_inline(const std::uint64_t* words, std::size_t groups,
-                                                            double* out) {
+                                                            float* out) {
   for (std::size_t g = 0; g < groups; ++g) box_muller(words + 8 * g, out + 16 * g);
 }
 
-__attribute__((target("avx2"))) void transform_avx2(const std::uint64_t* words, std::size_t groups, double* out) {
+__attribute__((target("avx2"))) void transform_avx2(const std::uint64_t* words, std::size_t groups, float* out) {
   transform_inline(words, groups, out);
 }
-void transform_portable(const std::uint64_t* words, std::size_t groups, double* out) {
+void transform_portable(const std::uint64_t* words, std::size_t groups, float* out) {
   transform_inline(words, groups, out);
 }
 
-// Words per chunk: 64 (128 draws, 512 B on the stack).
+// Words per chunk: 64 (128 draws; 512 B of words on the stack).
 constexpr std::size_t kChunkBlocks = 16;
 constexpr std::size_t kPerGroup = 16;
 
@@ -173,7 +167,7 @@ void detail::xoshiro_lanes(Lanes& lanes, std::uint64_t* words, std::size_t block
   }
 }
 
-void detail::box_muller_groups(const std::uint64_t* words, std::size_t groups, double* out, bool avx2) {
+void detail::box_muller_groups(const std::uint64_t* words, std::size_t groups, float* out, bool avx2) {
   if (avx2) {
     transform_avx2(words, groups, out);
   } else {
@@ -188,7 +182,7 @@ NormalStream::NormalStream(std::uint64_t seed) {
   }
 }
 
-void NormalStream::fill(double* out, std::size_t n) {
+void NormalStream::fill(float* out, std::size_t n) {
   const bool avx2 = detail::has_avx2();
   alignas(32) std::uint64_t words[4 * kChunkBlocks];
   constexpr std::size_t kChunk = kPerGroup * kChunkBlocks / 2;  // draws per chunk
@@ -199,9 +193,9 @@ void NormalStream::fill(double* out, std::size_t n) {
     detail::xoshiro_lanes(lanes_, words, 2 * groups, avx2);
     detail::box_muller_groups(words, whole, out + done, avx2);
     if (groups > whole) {  // the call's last draws: a part of a group
-      double last[kPerGroup];
+      float last[kPerGroup];
       detail::box_muller_groups(words + 8 * whole, 1, last, avx2);
-      std::memcpy(out + done + kPerGroup * whole, last, (want - kPerGroup * whole) * sizeof(double));
+      std::memcpy(out + done + kPerGroup * whole, last, (want - kPerGroup * whole) * sizeof(float));
     }
     done += want;
   }

@@ -27,10 +27,11 @@ class NormalStream {
   // Lane l is Rng(derive_seed(seed, l)).
   explicit NormalStream(std::uint64_t seed);
 
-  // out[0..n) = N(0, 1) draws. Words are drawn eight at a time (sixteen
+  // out[0..n) = N(0, 1) draws, in single precision: what the transform
+  // computes (a caller widens them exactly). Words are drawn eight at a time (sixteen
   // draws), so a call uses ceil(n / 16) * 8 words and the stream depends on
   // how draws are split into calls, not only on their total.
-  void fill(double* out, std::size_t n);
+  void fill(float* out, std::size_t n);
 
   bool operator==(const NormalStream& other) const { return lanes_ == other.lanes_; }
 
@@ -49,7 +50,7 @@ void xoshiro_lanes(std::array<std::array<std::uint64_t, 4>, 4>& lanes, std::uint
 // out[16 g .. 16 g + 16) from words[8 g .. 8 g + 8), g < groups: radii from
 // the first 4 words' 32-bit halves, angles from the last 4's; the 8 cosines
 // first, then the 8 sines.
-void box_muller_groups(const std::uint64_t* words, std::size_t groups, double* out, bool avx2);
+void box_muller_groups(const std::uint64_t* words, std::size_t groups, float* out, bool avx2);
 }  // namespace detail
 
 }  // namespace plume::world

@@ -84,7 +84,7 @@ BENCHMARK(BM_RngNormal);
 // The filaments' draws: 3 per filament per step, ~1200 at the paper profile.
 void BM_NormalStream1200(benchmark::State& state) {
   plume::world::NormalStream normals(3);
-  std::vector<double> out(1200);
+  std::vector<float> out(1200);
   for (auto _ : state) {
     normals.fill(out.data(), out.size());
     benchmark::DoNotOptimize(out.data());

@@ -17,7 +17,8 @@ namespace {
 // those loops written out plainly, with counts that leave a remainder after
 // the 4-wide groups and filaments that cross every border.
 struct Cloud {
-  std::vector<double> x, y, z, r_sq, dw;
+  std::vector<double> x, y, z, r_sq;
+  std::vector<float> dw;  // the noise stream's single-precision draws
 };
 
 Cloud random_cloud(std::size_t n, std::size_t draws, const Area& a, std::uint64_t seed) {
@@ -32,7 +33,7 @@ Cloud random_cloud(std::size_t n, std::size_t draws, const Area& a, std::uint64_
     c.r_sq.push_back(0.001 + 0.04 * rng.uniform01());
   }
   c.dw.resize(draws * n);
-  for (double& w : c.dw) w = rng.normal();
+  for (float& w : c.dw) w = static_cast<float>(rng.normal());
   return c;
 }
 

@@ -119,16 +119,16 @@ void expect_standard_normal(const std::vector<double>& z) {
 
 TEST(NormalStream, HasStandardMomentsAndTails) {
   NormalStream normals(77);
-  std::vector<double> z(2000001);  // not a multiple of a block
+  std::vector<float> z(2000001);  // not a multiple of a block
   normals.fill(z.data(), z.size());
-  expect_standard_normal(z);
+  expect_standard_normal(std::vector<double>(z.begin(), z.end()));
 }
 
 TEST(NormalStream, HistogramFollowsTheDensity) {
   // Bins of 0.1 over [-4, 4]: each within 5 standard errors of the exact
   // probability, so a wrong quarter turn or series term shows.
   NormalStream normals(5);
-  std::vector<double> z(4000000);
+  std::vector<float> z(4000000);
   normals.fill(z.data(), z.size());
   constexpr int kBins = 80;
   std::vector<int> count(kBins, 0);
@@ -168,7 +168,7 @@ TEST(NormalStream, DrawsAreTheBoxMullerTransformToSinglePrecision) {
   // roundings, so a wrong series coefficient or quarter turn fails.
   constexpr std::size_t kGroups = 20000;
   const std::vector<std::uint64_t> words = test_words(kGroups);
-  std::vector<double> z(16 * kGroups);
+  std::vector<float> z(16 * kGroups);
   detail::box_muller_groups(words.data(), kGroups, z.data(), detail::has_avx2());
   double worst = 0.0;
   for (std::size_t g = 0; g < kGroups; ++g) {
@@ -197,7 +197,7 @@ TEST(NormalStream, Avx2AndPortableTransformsGiveTheSameBits) {
   if (!detail::has_avx2()) GTEST_SKIP() << "no AVX2 on this processor";
   constexpr std::size_t kGroups = 5000;
   const std::vector<std::uint64_t> words = test_words(kGroups);
-  std::vector<double> a(16 * kGroups), b(16 * kGroups);
+  std::vector<float> a(16 * kGroups), b(16 * kGroups);
   detail::box_muller_groups(words.data(), kGroups, a.data(), true);
   detail::box_muller_groups(words.data(), kGroups, b.data(), false);
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "draw " << i;
@@ -223,7 +223,7 @@ TEST(NormalStream, LanesAreTheScalarGeneratorsOfTheirSeeds) {
 
 TEST(NormalStream, SameSeedSameDrawsOtherSeedOthers) {
   NormalStream a(11), b(11), c(12);
-  std::vector<double> za(1213), zb(1213), zc(1213);
+  std::vector<float> za(1213), zb(1213), zc(1213);
   a.fill(za.data(), za.size());
   b.fill(zb.data(), zb.size());
   c.fill(zc.data(), zc.size());
@@ -234,7 +234,7 @@ TEST(NormalStream, SameSeedSameDrawsOtherSeedOthers) {
 
 TEST(NormalStream, PartialGroupsAreTheFirstDrawsOfAWholeGroup) {
   NormalStream a(4), b(4);
-  std::vector<double> whole(32), part(21);
+  std::vector<float> whole(32), part(21);
   a.fill(whole.data(), whole.size());
   b.fill(part.data(), part.size());
   for (std::size_t i = 0; i < part.size(); ++i) EXPECT_EQ(part[i], whole[i]) << i;
