@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace plume::world {
 namespace {
@@ -76,22 +77,39 @@ __attribute__((target("avx2"))) inline __m256d bilinear4(const double* f, const 
 // Four single-precision draws as doubles (exact).
 __attribute__((target("avx2"))) inline __m256d widen4(const float* p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
 
-// 4 filaments a lane group; the remainder one at a time.
+// 4 filaments a lane group; the remainder one at a time. The pointers are
+// copied into restrict locals (else every store to x_out could be a store to
+// the Kernel, which the loop would reload), and "some filament left" is kept as
+// the running least and largest x and y, compared with the area once at the
+// end: fewer registers than the four bounds and a mask. A NaN position counts
+// as inside either way (min/max keep the accumulator, ordered compares fail).
 template <int kDraws>
 __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n) {
+  const double* __restrict fu = k.u;
+  const double* __restrict fv = k.v;
+  const double* __restrict xs = k.xs;
+  const double* __restrict ys = k.ys;
+  const double* __restrict zs = k.zs;
+  const float* __restrict dw_x = k.dw;
+  const float* __restrict dw_y = k.dw + k.n;
+  const float* __restrict dw_z = k.dw + 2 * k.n;
+  double* __restrict x_out = k.x_out;
+  double* __restrict y_out = k.y_out;
+  double* __restrict z_out = k.z_out;
+  const std::int32_t row = k.nx;
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d x0 = _mm256_set1_pd(k.x0), y0 = _mm256_set1_pd(k.y0);
   const __m256d inv_dx = _mm256_set1_pd(k.inv_dx), inv_dy = _mm256_set1_pd(k.inv_dy);
   const __m256d dt = _mm256_set1_pd(k.dt_s), spread = _mm256_set1_pd(k.spread);
-  const __m256d x_min = _mm256_set1_pd(k.x_min), x_max = _mm256_set1_pd(k.x_max);
-  const __m256d y_min = _mm256_set1_pd(k.y_min), y_max = _mm256_set1_pd(k.y_max);
-  const __m128i nx = _mm_set1_epi32(k.nx), i_max = _mm_set1_epi32(k.i_max), j_max = _mm_set1_epi32(k.j_max);
+  const __m128i nx = _mm_set1_epi32(row), i_max = _mm_set1_epi32(k.i_max), j_max = _mm_set1_epi32(k.j_max);
   const __m128i zero = _mm_setzero_si128();
-  __m256d left = _mm256_setzero_pd();
+  const double inf = std::numeric_limits<double>::infinity();
+  __m256d lo_x = _mm256_set1_pd(inf), hi_x = _mm256_set1_pd(-inf);
+  __m256d lo_y = lo_x, hi_y = hi_x;
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    const __m256d px = _mm256_loadu_pd(k.xs + i);
-    const __m256d py = _mm256_loadu_pd(k.ys + i);
+    const __m256d px = _mm256_loadu_pd(xs + i);
+    const __m256d py = _mm256_loadu_pd(ys + i);
     const __m256d fx = _mm256_mul_pd(_mm256_sub_pd(px, x0), inv_dx);
     const __m256d fy = _mm256_mul_pd(_mm256_sub_pd(py, y0), inv_dy);
     const __m128i ci = _mm_max_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(fx), i_max), zero);
@@ -103,20 +121,24 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
     const __m256d sx = _mm256_sub_pd(one, tx), sy = _mm256_sub_pd(one, ty);
     const __m256d w00 = _mm256_mul_pd(sx, sy), w10 = _mm256_mul_pd(tx, sy);
     const __m256d w01 = _mm256_mul_pd(sx, ty), w11 = _mm256_mul_pd(tx, ty);
-    const __m256d u = bilinear4(k.u, cell, k.nx, w00, w10, w01, w11);
-    const __m256d v = bilinear4(k.v, cell, k.nx, w00, w10, w01, w11);
-    const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)),
-                                    _mm256_mul_pd(spread, widen4(k.dw + i)));
-    const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)),
-                                    _mm256_mul_pd(spread, widen4(k.dw + k.n + i)));
-    _mm256_storeu_pd(k.x_out + i, x);
-    _mm256_storeu_pd(k.y_out + i, y);
-    const __m256d pz = _mm256_loadu_pd(k.zs + i);
-    _mm256_storeu_pd(k.z_out + i,
-                     kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, widen4(k.dw + 2 * k.n + i))) : pz);
-    left = _mm256_or_pd(left, _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(x, x_min, _CMP_LT_OQ), _mm256_cmp_pd(x, x_max, _CMP_GT_OQ)),
-                                           _mm256_or_pd(_mm256_cmp_pd(y, y_min, _CMP_LT_OQ), _mm256_cmp_pd(y, y_max, _CMP_GT_OQ))));
+    const __m256d u = bilinear4(fu, cell, row, w00, w10, w01, w11);
+    const __m256d v = bilinear4(fv, cell, row, w00, w10, w01, w11);
+    const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)), _mm256_mul_pd(spread, widen4(dw_x + i)));
+    const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)), _mm256_mul_pd(spread, widen4(dw_y + i)));
+    _mm256_storeu_pd(x_out + i, x);
+    _mm256_storeu_pd(y_out + i, y);
+    const __m256d pz = _mm256_loadu_pd(zs + i);
+    _mm256_storeu_pd(z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, widen4(dw_z + i))) : pz);
+    lo_x = _mm256_min_pd(x, lo_x);
+    hi_x = _mm256_max_pd(x, hi_x);
+    lo_y = _mm256_min_pd(y, lo_y);
+    hi_y = _mm256_max_pd(y, hi_y);
   }
+  const __m256d left = _mm256_or_pd(
+      _mm256_or_pd(_mm256_cmp_pd(lo_x, _mm256_set1_pd(k.x_min), _CMP_LT_OQ),
+                   _mm256_cmp_pd(hi_x, _mm256_set1_pd(k.x_max), _CMP_GT_OQ)),
+      _mm256_or_pd(_mm256_cmp_pd(lo_y, _mm256_set1_pd(k.y_min), _CMP_LT_OQ),
+                   _mm256_cmp_pd(hi_y, _mm256_set1_pd(k.y_max), _CMP_GT_OQ)));
   return advect_scalar<kDraws>(k, i, n) || _mm256_movemask_pd(left) != 0;
 }
 
