@@ -11,6 +11,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPerM3ToPerCm3 = 1e-6;
 
+// R^2 = r0^2 + gamma (t - birth) for filaments [0, n) (Farrell et al. 2002's
+// linear growth of a filament's squared radius). Cloned for AVX2 like the
+// flow grid's rows: no FMA in either clone, so both round alike.
+__attribute__((target_clones("avx2", "default"))) void grow_radii(const double* __restrict birth,
+                                                                 double* __restrict r_sq, std::size_t n,
+                                                                 double r0_sq, double gamma, double t_s) {
+  for (std::size_t k = 0; k < n; ++k) r_sq[k] = r0_sq + gamma * (t_s - birth[k]);
+}
+
 }  // namespace
 
 Filaments::Filaments(const FilamentParams& params, const Area& area, const Eigen::Vector2d& source_m,
@@ -76,7 +85,7 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   double* __restrict zs = depth_.data();
   double* __restrict r_sq = r_sq_.data();
   double* __restrict birth = birth_.data();
-  for (std::size_t k = 0; k < first_left; ++k) r_sq[k] = r0_sq + gamma * (t_end - birth[k]);
+  grow_radii(birth, r_sq, first_left, r0_sq, gamma, t_end);
   // Iteration m takes the draws noise[m], noise[n + m], noise[2 n + m]
   // (n = the live filaments at the step's start): up to the first removal m
   // is the filament's index, as in advect_all.
