@@ -5,7 +5,8 @@
 // independent chains, in one AVX2 register when the processor has AVX2,
 // interleaved scalar code otherwise; both give the same words — and every
 // 8 words become 16 draws by the Box-Muller transform in single precision,
-// eight pairs at once, with no table and no rejection. Its logarithm and
+// eight pairs at once (sixteen, two groups, with AVX-512), with no table and
+// no rejection. Its logarithm and
 // sine/cosine are series evaluated here (not the C library's), so the AVX2
 // and portable builds give the same bits. The draws are exact normal
 // variates to single precision (relative error ~1e-7) out to
@@ -41,16 +42,21 @@ class NormalStream {
 };
 
 namespace detail {
-// fill()'s two steps, each with an AVX2 variant (used when has_avx2()) and a
-// portable one giving the same bits; public for the tests that they agree.
-bool has_avx2();
+// fill()'s two steps, each with variants for the processor's vector units
+// that give the same bits; public for the tests that they agree. The words
+// come from one AVX2 register of four lanes (any AVX processor) or the
+// portable loop; the transform runs 8 lanes (AVX2, or two SSE registers) or
+// 16 (AVX-512: two groups at once).
+enum class Isa { kPortable, kAvx2, kAvx512 };
+Isa best_isa();          // the widest variant this processor runs
+bool supported(Isa isa);  // isa is no wider than best_isa()
 // words[4 j + l] = lane l's j-th next word, j < blocks; advances the lanes.
 void xoshiro_lanes(std::array<std::array<std::uint64_t, 4>, 4>& lanes, std::uint64_t* words, std::size_t blocks,
-                   bool avx2);
+                   Isa isa);
 // out[16 g .. 16 g + 16) from words[8 g .. 8 g + 8), g < groups: radii from
 // the first 4 words' 32-bit halves, angles from the last 4's; the 8 cosines
 // first, then the 8 sines.
-void box_muller_groups(const std::uint64_t* words, std::size_t groups, float* out, bool avx2);
+void box_muller_groups(const std::uint64_t* words, std::size_t groups, float* out, Isa isa);
 }  // namespace detail
 
 }  // namespace plume::world

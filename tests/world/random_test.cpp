@@ -169,7 +169,7 @@ TEST(NormalStream, DrawsAreTheBoxMullerTransformToSinglePrecision) {
   constexpr std::size_t kGroups = 20000;
   const std::vector<std::uint64_t> words = test_words(kGroups);
   std::vector<float> z(16 * kGroups);
-  detail::box_muller_groups(words.data(), kGroups, z.data(), detail::has_avx2());
+  detail::box_muller_groups(words.data(), kGroups, z.data(), detail::best_isa());
   double worst = 0.0;
   for (std::size_t g = 0; g < kGroups; ++g) {
     for (std::size_t k = 0; k < 8; ++k) {
@@ -193,14 +193,20 @@ TEST(NormalStream, DrawsAreTheBoxMullerTransformToSinglePrecision) {
   EXPECT_EQ(z[16 + 15], 0.0);
 }
 
-TEST(NormalStream, Avx2AndPortableTransformsGiveTheSameBits) {
-  if (!detail::has_avx2()) GTEST_SKIP() << "no AVX2 on this processor";
-  constexpr std::size_t kGroups = 5000;
+TEST(NormalStream, EveryVectorWidthGivesThePortableTransformsBits) {
+  if (!detail::supported(detail::Isa::kAvx2)) GTEST_SKIP() << "no AVX2 on this processor";
+  // An odd count of groups: the AVX-512 variant's last group runs alone.
+  constexpr std::size_t kGroups = 5001;
   const std::vector<std::uint64_t> words = test_words(kGroups);
-  std::vector<float> a(16 * kGroups), b(16 * kGroups);
-  detail::box_muller_groups(words.data(), kGroups, a.data(), true);
-  detail::box_muller_groups(words.data(), kGroups, b.data(), false);
-  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "draw " << i;
+  std::vector<float> portable(16 * kGroups);
+  detail::box_muller_groups(words.data(), kGroups, portable.data(), detail::Isa::kPortable);
+  for (const detail::Isa isa : {detail::Isa::kAvx2, detail::Isa::kAvx512}) {
+    if (!detail::supported(isa)) continue;
+    std::vector<float> wide(16 * kGroups);
+    detail::box_muller_groups(words.data(), kGroups, wide.data(), isa);
+    for (std::size_t i = 0; i < wide.size(); ++i)
+      ASSERT_EQ(wide[i], portable[i]) << "isa " << static_cast<int>(isa) << " draw " << i;
+  }
 }
 
 TEST(NormalStream, LanesAreTheScalarGeneratorsOfTheirSeeds) {
@@ -209,15 +215,15 @@ TEST(NormalStream, LanesAreTheScalarGeneratorsOfTheirSeeds) {
                             Rng(derive_seed(9, std::uint64_t{2})), Rng(derive_seed(9, std::uint64_t{3}))};
   for (std::size_t l = 0; l < 4; ++l)
     for (std::size_t w = 0; w < 4; ++w) lanes[w][l] = scalar[l].state()[w];
-  for (const bool avx2 : {false, true}) {
-    if (avx2 && !detail::has_avx2()) continue;
+  for (const detail::Isa isa : {detail::Isa::kPortable, detail::Isa::kAvx2}) {
+    if (!detail::supported(isa)) continue;
     auto a = lanes;
     std::array<Rng, 4> s = scalar;
     std::vector<std::uint64_t> words(4 * 37);
-    detail::xoshiro_lanes(a, words.data(), 37, avx2);
+    detail::xoshiro_lanes(a, words.data(), 37, isa);
     for (std::size_t j = 0; j < 37; ++j)
       for (std::size_t l = 0; l < 4; ++l)
-        ASSERT_EQ(words[4 * j + l], s[l].next_u64()) << "avx2 " << avx2 << " block " << j << " lane " << l;
+        ASSERT_EQ(words[4 * j + l], s[l].next_u64()) << "isa " << static_cast<int>(isa) << " block " << j << " lane " << l;
   }
 }
 
