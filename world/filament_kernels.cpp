@@ -84,7 +84,7 @@ __attribute__((target("avx2"))) inline __m256d widen4(const float* p) { return _
 // end: fewer registers than the four bounds and a mask. A NaN position counts
 // as inside either way (min/max keep the accumulator, ordered compares fail).
 template <int kDraws>
-__attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n) {
+__attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t begin, std::size_t n) {
   const double* __restrict fu = k.u;
   const double* __restrict fv = k.v;
   const double* __restrict xs = k.xs;
@@ -106,7 +106,7 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
   const double inf = std::numeric_limits<double>::infinity();
   __m256d lo_x = _mm256_set1_pd(inf), hi_x = _mm256_set1_pd(-inf);
   __m256d lo_y = lo_x, hi_y = hi_x;
-  std::size_t i = 0;
+  std::size_t i = begin;
   for (; i + 4 <= n; i += 4) {
     const __m256d px = _mm256_loadu_pd(xs + i);
     const __m256d py = _mm256_loadu_pd(ys + i);
@@ -141,6 +141,100 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t n)
                    _mm256_cmp_pd(hi_y, _mm256_set1_pd(k.y_max), _CMP_GT_OQ)));
   return advect_scalar<kDraws>(k, i, n) || _mm256_movemask_pd(left) != 0;
 }
+
+// (f[c], f[c + 1]) of cells c0..c3 in the four 128-bit lanes.
+__attribute__((target("avx512f,avx512dq"))) inline __m512d pairs4(const double* f, std::int32_t c0, std::int32_t c1,
+                                                                  std::int32_t c2, std::int32_t c3) {
+  __m512d r = _mm512_castpd128_pd512(_mm_loadu_pd(f + c0));
+  r = _mm512_insertf64x2(r, _mm_loadu_pd(f + c1), 1);
+  r = _mm512_insertf64x2(r, _mm_loadu_pd(f + c2), 2);
+  return _mm512_insertf64x2(r, _mm_loadu_pd(f + c3), 3);
+}
+
+// bilinear4 for 8 cells: cells 0, 2, 4, 6 in a, 1, 3, 5, 7 in b, so that
+// unpacking the lanes gives the corners in cell order.
+__attribute__((target("avx512f,avx512dq"))) inline __m512d bilinear8(const double* f, const std::int32_t* c,
+                                                                     std::int32_t nx, __m512d w00, __m512d w10,
+                                                                     __m512d w01, __m512d w11) {
+  const __m512d a0 = pairs4(f, c[0], c[2], c[4], c[6]), b0 = pairs4(f, c[1], c[3], c[5], c[7]);
+  const __m512d a1 = pairs4(f + nx, c[0], c[2], c[4], c[6]), b1 = pairs4(f + nx, c[1], c[3], c[5], c[7]);
+  const __m512d f00 = _mm512_unpacklo_pd(a0, b0), f10 = _mm512_unpackhi_pd(a0, b0);
+  const __m512d f01 = _mm512_unpacklo_pd(a1, b1), f11 = _mm512_unpackhi_pd(a1, b1);
+  __m512d s = _mm512_mul_pd(w00, f00);
+  s = _mm512_add_pd(s, _mm512_mul_pd(w10, f10));
+  s = _mm512_add_pd(s, _mm512_mul_pd(w01, f01));
+  return _mm512_add_pd(s, _mm512_mul_pd(w11, f11));
+}
+
+__attribute__((target("avx512f,avx512dq"))) inline __m512d widen8(const float* p) {
+  return _mm512_cvtps_pd(_mm256_loadu_ps(p));
+}
+
+// GCC 12's AVX-512 conversion intrinsics start from an undefined register,
+// which -Wmaybe-uninitialized takes for a read of one.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// advect_avx2's operations on 8 filaments a group (processors whose vector
+// units are 512 bits wide run it at twice the filaments a cycle); the rest
+// 4 and then 1 at a time.
+template <int kDraws>
+__attribute__((target("avx2,avx512f,avx512dq"))) bool advect_avx512(const Kernel& k, std::size_t n) {
+  const double* __restrict fu = k.u;
+  const double* __restrict fv = k.v;
+  const double* __restrict xs = k.xs;
+  const double* __restrict ys = k.ys;
+  const double* __restrict zs = k.zs;
+  const float* __restrict dw_x = k.dw;
+  const float* __restrict dw_y = k.dw + k.n;
+  const float* __restrict dw_z = k.dw + 2 * k.n;
+  double* __restrict x_out = k.x_out;
+  double* __restrict y_out = k.y_out;
+  double* __restrict z_out = k.z_out;
+  const std::int32_t row = k.nx;
+  const __m512d one = _mm512_set1_pd(1.0);
+  const __m512d x0 = _mm512_set1_pd(k.x0), y0 = _mm512_set1_pd(k.y0);
+  const __m512d inv_dx = _mm512_set1_pd(k.inv_dx), inv_dy = _mm512_set1_pd(k.inv_dy);
+  const __m512d dt = _mm512_set1_pd(k.dt_s), spread = _mm512_set1_pd(k.spread);
+  const __m256i nx = _mm256_set1_epi32(row), i_max = _mm256_set1_epi32(k.i_max), j_max = _mm256_set1_epi32(k.j_max);
+  const __m256i zero = _mm256_setzero_si256();
+  const double inf = std::numeric_limits<double>::infinity();
+  __m512d lo_x = _mm512_set1_pd(inf), hi_x = _mm512_set1_pd(-inf);
+  __m512d lo_y = lo_x, hi_y = hi_x;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m512d px = _mm512_loadu_pd(xs + i);
+    const __m512d py = _mm512_loadu_pd(ys + i);
+    const __m512d fx = _mm512_mul_pd(_mm512_sub_pd(px, x0), inv_dx);
+    const __m512d fy = _mm512_mul_pd(_mm512_sub_pd(py, y0), inv_dy);
+    const __m256i ci = _mm256_max_epi32(_mm256_min_epi32(_mm512_cvttpd_epi32(fx), i_max), zero);
+    const __m256i cj = _mm256_max_epi32(_mm256_min_epi32(_mm512_cvttpd_epi32(fy), j_max), zero);
+    const __m512d tx = _mm512_sub_pd(fx, _mm512_cvtepi32_pd(ci));
+    const __m512d ty = _mm512_sub_pd(fy, _mm512_cvtepi32_pd(cj));
+    alignas(32) std::int32_t cell[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(cell), _mm256_add_epi32(_mm256_mullo_epi32(cj, nx), ci));
+    const __m512d sx = _mm512_sub_pd(one, tx), sy = _mm512_sub_pd(one, ty);
+    const __m512d w00 = _mm512_mul_pd(sx, sy), w10 = _mm512_mul_pd(tx, sy);
+    const __m512d w01 = _mm512_mul_pd(sx, ty), w11 = _mm512_mul_pd(tx, ty);
+    const __m512d u = bilinear8(fu, cell, row, w00, w10, w01, w11);
+    const __m512d v = bilinear8(fv, cell, row, w00, w10, w01, w11);
+    const __m512d x = _mm512_add_pd(_mm512_add_pd(px, _mm512_mul_pd(u, dt)), _mm512_mul_pd(spread, widen8(dw_x + i)));
+    const __m512d y = _mm512_add_pd(_mm512_add_pd(py, _mm512_mul_pd(v, dt)), _mm512_mul_pd(spread, widen8(dw_y + i)));
+    _mm512_storeu_pd(x_out + i, x);
+    _mm512_storeu_pd(y_out + i, y);
+    const __m512d pz = _mm512_loadu_pd(zs + i);
+    _mm512_storeu_pd(z_out + i, kDraws == 3 ? _mm512_add_pd(pz, _mm512_mul_pd(spread, widen8(dw_z + i))) : pz);
+    lo_x = _mm512_min_pd(x, lo_x);
+    hi_x = _mm512_max_pd(x, hi_x);
+    lo_y = _mm512_min_pd(y, lo_y);
+    hi_y = _mm512_max_pd(y, hi_y);
+  }
+  const __mmask8 left = _mm512_cmp_pd_mask(lo_x, _mm512_set1_pd(k.x_min), _CMP_LT_OQ) |
+                        _mm512_cmp_pd_mask(hi_x, _mm512_set1_pd(k.x_max), _CMP_GT_OQ) |
+                        _mm512_cmp_pd_mask(lo_y, _mm512_set1_pd(k.y_min), _CMP_LT_OQ) |
+                        _mm512_cmp_pd_mask(hi_y, _mm512_set1_pd(k.y_max), _CMP_GT_OQ);
+  return advect_avx2<kDraws>(k, i, n) || left != 0;
+}
+#pragma GCC diagnostic pop
 
 // The scalar kernel sum: Filaments::concentration's loop.
 inline double kernel_term(double d_sq, double r_sq) { return std::exp(-0.5 * d_sq / r_sq) / (r_sq * std::sqrt(r_sq)); }
@@ -181,25 +275,13 @@ __attribute__((target("avx2"))) double kernel_sum_avx2(const double* xs, const d
   return kernel_sum_scalar(xs, ys, zs, r_sq, i, n, px, py, pz, c_sq, sum);
 }
 
-enum class Isa { kAvx2, kPortable };
-
-Isa detect() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) return Isa::kAvx2;
-  return Isa::kPortable;
-}
-
-// Once, on first use (not at static initialisation, which another file's may precede).
-Isa isa() {
-  static const Isa chosen = detect();
-  return chosen;
-}
-
 template <int kDraws>
-bool dispatch(const Kernel& k, std::size_t n) {
-  switch (isa()) {
-    case Isa::kAvx2:
-      return advect_avx2<kDraws>(k, n);
+bool dispatch(const Kernel& k, std::size_t n, KernelIsa isa) {
+  switch (isa) {
+    case KernelIsa::kAvx512:
+      return advect_avx512<kDraws>(k, n);
+    case KernelIsa::kAvx2:
+      return advect_avx2<kDraws>(k, 0, n);
     default:
       return advect_scalar<kDraws>(k, 0, n);
   }
@@ -207,9 +289,20 @@ bool dispatch(const Kernel& k, std::size_t n) {
 
 }  // namespace
 
+// Once, on first use (not at static initialisation, which another file's may precede).
+KernelIsa best_kernel_isa() {
+  static const KernelIsa best = [] {
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) return KernelIsa::kAvx512;
+    if (__builtin_cpu_supports("avx2")) return KernelIsa::kAvx2;
+    return KernelIsa::kPortable;
+  }();
+  return best;
+}
+
 bool advect_all(const GridSampler& grid, const Area& area, const double* xs, const double* ys, const double* zs,
                 const float* dw, std::size_t draws, std::size_t n, double dt_s, double spread, double* x_out,
-                double* y_out, double* z_out) {
+                double* y_out, double* z_out, KernelIsa isa) {
   const Kernel k{grid.u,
                  grid.v,
                  grid.x0_m,
@@ -233,12 +326,13 @@ bool advect_all(const GridSampler& grid, const Area& area, const double* xs, con
                  x_out,
                  y_out,
                  z_out};
-  return draws == 3 ? dispatch<3>(k, n) : dispatch<2>(k, n);
+  if (static_cast<int>(isa) > static_cast<int>(best_kernel_isa())) isa = best_kernel_isa();
+  return draws == 3 ? dispatch<3>(k, n, isa) : dispatch<2>(k, n, isa);
 }
 
 double kernel_sum(const double* xs, const double* ys, const double* zs, const double* r_sq, std::size_t n, double px,
                   double py, double pz, double c_sq) {
-  if (isa() == Isa::kAvx2) return kernel_sum_avx2(xs, ys, zs, r_sq, n, px, py, pz, c_sq);
+  if (best_kernel_isa() != KernelIsa::kPortable) return kernel_sum_avx2(xs, ys, zs, r_sq, n, px, py, pz, c_sq);
   return kernel_sum_scalar(xs, ys, zs, r_sq, 0, n, px, py, pz, c_sq, 0.0);
 }
 

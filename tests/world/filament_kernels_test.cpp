@@ -44,25 +44,33 @@ TEST(FilamentKernels, MoveEqualsTheGridSamplerLoopBitForBit) {
   const GridSampler grid = flow.sampler();
   const double dt = 0.01;
   const double spread = 0.2 * std::sqrt(dt) * 40.0;  // large, so that border filaments leave
+  // Every variant this processor runs; counts that leave remainders after
+  // the 8-wide groups (4-wide, then scalar) and after the 4-wide ones.
+  std::vector<KernelIsa> isas{KernelIsa::kPortable};
+  if (best_kernel_isa() != KernelIsa::kPortable) isas.push_back(KernelIsa::kAvx2);
+  if (best_kernel_isa() == KernelIsa::kAvx512) isas.push_back(KernelIsa::kAvx512);
+  for (const KernelIsa isa : isas)
   for (const std::size_t draws : {std::size_t{2}, std::size_t{3}}) {
-    for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{3}, std::size_t{4}, std::size_t{403}}) {
+    for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{3}, std::size_t{4}, std::size_t{8},
+                                std::size_t{13}, std::size_t{403}, std::size_t{407}}) {
       const Cloud c = random_cloud(n, draws, p.area, 100 + n);
       std::vector<double> xo(n), yo(n), zo(n);
       const bool left = advect_all(grid, p.area, c.x.data(), c.y.data(), c.z.data(), c.dw.data(), draws, n, dt, spread,
-                                   xo.data(), yo.data(), zo.data());
+                                   xo.data(), yo.data(), zo.data(), isa);
       bool any_outside = false;
       for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d u = grid.at(c.x[i], c.y[i]);
         const double x = c.x[i] + u.x() * dt + spread * c.dw[i];
         const double y = c.y[i] + u.y() * dt + spread * c.dw[n + i];
         const double z = draws == 3 ? c.z[i] + spread * c.dw[2 * n + i] : c.z[i];
-        EXPECT_EQ(xo[i], x) << "draws " << draws << " n " << n << " i " << i;
-        EXPECT_EQ(yo[i], y) << "draws " << draws << " n " << n << " i " << i;
-        EXPECT_EQ(zo[i], z) << "draws " << draws << " n " << n << " i " << i;
+        const int v = static_cast<int>(isa);
+        EXPECT_EQ(xo[i], x) << "isa " << v << " draws " << draws << " n " << n << " i " << i;
+        EXPECT_EQ(yo[i], y) << "isa " << v << " draws " << draws << " n " << n << " i " << i;
+        EXPECT_EQ(zo[i], z) << "isa " << v << " draws " << draws << " n " << n << " i " << i;
         any_outside |= !p.area.contains({x, y});
       }
-      EXPECT_EQ(left, any_outside) << "draws " << draws << " n " << n;
-      if (n == 403) {
+      EXPECT_EQ(left, any_outside) << "isa " << static_cast<int>(isa) << " draws " << draws << " n " << n;
+      if (n >= 403) {
         EXPECT_TRUE(any_outside) << "the test must include filaments that leave";
       }
     }
