@@ -12,9 +12,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kPerM3ToPerCm3 = 1e-6;
 
 // R^2 = r0^2 + gamma (t - birth) for filaments [0, n) (Farrell et al. 2002's
-// linear growth of a filament's squared radius). Cloned for AVX2 like the
-// flow grid's rows: no FMA in either clone, so both round alike.
-__attribute__((target_clones("avx2", "default"))) void grow_radii(const double* __restrict birth,
+// linear growth of a filament's squared radius). Cloned for AVX-512 and AVX2
+// like the flow grid's rows: no clone fuses (-ffp-contract=off), so all round alike.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void grow_radii(const double* __restrict birth,
                                                                  double* __restrict r_sq, std::size_t n,
                                                                  double r0_sq, double gamma, double t_s) {
   for (std::size_t k = 0; k < n; ++k) r_sq[k] = r0_sq + gamma * (t_s - birth[k]);

@@ -13,10 +13,11 @@ constexpr std::size_t kMaxRefreshSteps = 100;
 // One interior row of the explicit upwind / central-diffusion update, nodes
 // 1 .. n_end - 1. s, c, n: the rows below, at and above (y - dy, y, y + dy).
 // A separate function with restrict pointers so that the compiler vectorises
-// it; cloned for AVX2 (4 doubles a lane instead of SSE2's 2), chosen at load
-// time. "avx2" does not enable FMA, so both clones round every product and
-// sum alike and give bit-identical fields.
-__attribute__((target_clones("avx2", "default"))) void update_row(const double* __restrict us, const double* __restrict uc_row, const double* __restrict un_row,
+// it; cloned for AVX-512 and AVX2 (8 or 4 doubles a register instead of
+// SSE2's 2), chosen at load time. The core builds with -ffp-contract=off, so
+// no clone fuses a multiply and an add: all round every product and sum
+// alike and give bit-identical fields.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void update_row(const double* __restrict us, const double* __restrict uc_row, const double* __restrict un_row,
                 const double* __restrict vs, const double* __restrict vc_row, const double* __restrict vn_row,
                 double* __restrict u_out, double* __restrict v_out, std::size_t n_end, double ax, double ay,
                 double cx, double cy) {
