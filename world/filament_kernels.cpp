@@ -77,39 +77,47 @@ __attribute__((target("avx2"))) inline __m256d bilinear4(const double* f, const 
 // Four single-precision draws as doubles (exact).
 __attribute__((target("avx2"))) inline __m256d widen4(const float* p) { return _mm256_cvtps_pd(_mm_loadu_ps(p)); }
 
-// 4 filaments a lane group; the remainder one at a time. The pointers are
-// copied into restrict locals (else every store to x_out could be a store to
-// the Kernel, which the loop would reload), and "some filament left" is kept as
+// The kernels' arrays as a local value: a store through an output pointer
+// cannot change it (it could change the Kernel behind a reference, whose
+// fields the loop would then reload after every store).
+struct Streams {
+  const double* u;
+  const double* v;
+  const double* xs;
+  const double* ys;
+  const double* zs;
+  const float* dw_x;
+  const float* dw_y;
+  const float* dw_z;
+  double* x_out;
+  double* y_out;
+  double* z_out;
+  std::int32_t nx;
+};
+inline Streams streams(const Kernel& k) {
+  return {k.u, k.v, k.xs, k.ys, k.zs, k.dw, k.dw + k.n, k.dw + 2 * k.n, k.x_out, k.y_out, k.z_out, k.nx};
+}
+
+// 4 filaments a lane group; the remainder one at a time. "Some filament left" is kept as
 // the running least and largest x and y, compared with the area once at the
 // end: fewer registers than the four bounds and a mask. A NaN position counts
 // as inside either way (min/max keep the accumulator, ordered compares fail).
 template <int kDraws>
 __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t begin, std::size_t n) {
-  const double* __restrict fu = k.u;
-  const double* __restrict fv = k.v;
-  const double* __restrict xs = k.xs;
-  const double* __restrict ys = k.ys;
-  const double* __restrict zs = k.zs;
-  const float* __restrict dw_x = k.dw;
-  const float* __restrict dw_y = k.dw + k.n;
-  const float* __restrict dw_z = k.dw + 2 * k.n;
-  double* __restrict x_out = k.x_out;
-  double* __restrict y_out = k.y_out;
-  double* __restrict z_out = k.z_out;
-  const std::int32_t row = k.nx;
+  const Streams a = streams(k);
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d x0 = _mm256_set1_pd(k.x0), y0 = _mm256_set1_pd(k.y0);
   const __m256d inv_dx = _mm256_set1_pd(k.inv_dx), inv_dy = _mm256_set1_pd(k.inv_dy);
   const __m256d dt = _mm256_set1_pd(k.dt_s), spread = _mm256_set1_pd(k.spread);
-  const __m128i nx = _mm_set1_epi32(row), i_max = _mm_set1_epi32(k.i_max), j_max = _mm_set1_epi32(k.j_max);
+  const __m128i nx = _mm_set1_epi32(a.nx), i_max = _mm_set1_epi32(k.i_max), j_max = _mm_set1_epi32(k.j_max);
   const __m128i zero = _mm_setzero_si128();
   const double inf = std::numeric_limits<double>::infinity();
   __m256d lo_x = _mm256_set1_pd(inf), hi_x = _mm256_set1_pd(-inf);
   __m256d lo_y = lo_x, hi_y = hi_x;
   std::size_t i = begin;
   for (; i + 4 <= n; i += 4) {
-    const __m256d px = _mm256_loadu_pd(xs + i);
-    const __m256d py = _mm256_loadu_pd(ys + i);
+    const __m256d px = _mm256_loadu_pd(a.xs + i);
+    const __m256d py = _mm256_loadu_pd(a.ys + i);
     const __m256d fx = _mm256_mul_pd(_mm256_sub_pd(px, x0), inv_dx);
     const __m256d fy = _mm256_mul_pd(_mm256_sub_pd(py, y0), inv_dy);
     const __m128i ci = _mm_max_epi32(_mm_min_epi32(_mm256_cvttpd_epi32(fx), i_max), zero);
@@ -121,14 +129,14 @@ __attribute__((target("avx2"))) bool advect_avx2(const Kernel& k, std::size_t be
     const __m256d sx = _mm256_sub_pd(one, tx), sy = _mm256_sub_pd(one, ty);
     const __m256d w00 = _mm256_mul_pd(sx, sy), w10 = _mm256_mul_pd(tx, sy);
     const __m256d w01 = _mm256_mul_pd(sx, ty), w11 = _mm256_mul_pd(tx, ty);
-    const __m256d u = bilinear4(fu, cell, row, w00, w10, w01, w11);
-    const __m256d v = bilinear4(fv, cell, row, w00, w10, w01, w11);
-    const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)), _mm256_mul_pd(spread, widen4(dw_x + i)));
-    const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)), _mm256_mul_pd(spread, widen4(dw_y + i)));
-    _mm256_storeu_pd(x_out + i, x);
-    _mm256_storeu_pd(y_out + i, y);
-    const __m256d pz = _mm256_loadu_pd(zs + i);
-    _mm256_storeu_pd(z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, widen4(dw_z + i))) : pz);
+    const __m256d u = bilinear4(a.u, cell, a.nx, w00, w10, w01, w11);
+    const __m256d v = bilinear4(a.v, cell, a.nx, w00, w10, w01, w11);
+    const __m256d x = _mm256_add_pd(_mm256_add_pd(px, _mm256_mul_pd(u, dt)), _mm256_mul_pd(spread, widen4(a.dw_x + i)));
+    const __m256d y = _mm256_add_pd(_mm256_add_pd(py, _mm256_mul_pd(v, dt)), _mm256_mul_pd(spread, widen4(a.dw_y + i)));
+    _mm256_storeu_pd(a.x_out + i, x);
+    _mm256_storeu_pd(a.y_out + i, y);
+    const __m256d pz = _mm256_loadu_pd(a.zs + i);
+    _mm256_storeu_pd(a.z_out + i, kDraws == 3 ? _mm256_add_pd(pz, _mm256_mul_pd(spread, widen4(a.dw_z + i))) : pz);
     lo_x = _mm256_min_pd(x, lo_x);
     hi_x = _mm256_max_pd(x, hi_x);
     lo_y = _mm256_min_pd(y, lo_y);
@@ -179,31 +187,20 @@ __attribute__((target("avx512f,avx512dq"))) inline __m512d widen8(const float* p
 // 4 and then 1 at a time.
 template <int kDraws>
 __attribute__((target("avx2,avx512f,avx512dq"))) bool advect_avx512(const Kernel& k, std::size_t n) {
-  const double* __restrict fu = k.u;
-  const double* __restrict fv = k.v;
-  const double* __restrict xs = k.xs;
-  const double* __restrict ys = k.ys;
-  const double* __restrict zs = k.zs;
-  const float* __restrict dw_x = k.dw;
-  const float* __restrict dw_y = k.dw + k.n;
-  const float* __restrict dw_z = k.dw + 2 * k.n;
-  double* __restrict x_out = k.x_out;
-  double* __restrict y_out = k.y_out;
-  double* __restrict z_out = k.z_out;
-  const std::int32_t row = k.nx;
+  const Streams a = streams(k);
   const __m512d one = _mm512_set1_pd(1.0);
   const __m512d x0 = _mm512_set1_pd(k.x0), y0 = _mm512_set1_pd(k.y0);
   const __m512d inv_dx = _mm512_set1_pd(k.inv_dx), inv_dy = _mm512_set1_pd(k.inv_dy);
   const __m512d dt = _mm512_set1_pd(k.dt_s), spread = _mm512_set1_pd(k.spread);
-  const __m256i nx = _mm256_set1_epi32(row), i_max = _mm256_set1_epi32(k.i_max), j_max = _mm256_set1_epi32(k.j_max);
+  const __m256i nx = _mm256_set1_epi32(a.nx), i_max = _mm256_set1_epi32(k.i_max), j_max = _mm256_set1_epi32(k.j_max);
   const __m256i zero = _mm256_setzero_si256();
   const double inf = std::numeric_limits<double>::infinity();
   __m512d lo_x = _mm512_set1_pd(inf), hi_x = _mm512_set1_pd(-inf);
   __m512d lo_y = lo_x, hi_y = hi_x;
   std::size_t i = 0;
   for (; i + 8 <= n; i += 8) {
-    const __m512d px = _mm512_loadu_pd(xs + i);
-    const __m512d py = _mm512_loadu_pd(ys + i);
+    const __m512d px = _mm512_loadu_pd(a.xs + i);
+    const __m512d py = _mm512_loadu_pd(a.ys + i);
     const __m512d fx = _mm512_mul_pd(_mm512_sub_pd(px, x0), inv_dx);
     const __m512d fy = _mm512_mul_pd(_mm512_sub_pd(py, y0), inv_dy);
     const __m256i ci = _mm256_max_epi32(_mm256_min_epi32(_mm512_cvttpd_epi32(fx), i_max), zero);
@@ -215,14 +212,14 @@ __attribute__((target("avx2,avx512f,avx512dq"))) bool advect_avx512(const Kernel
     const __m512d sx = _mm512_sub_pd(one, tx), sy = _mm512_sub_pd(one, ty);
     const __m512d w00 = _mm512_mul_pd(sx, sy), w10 = _mm512_mul_pd(tx, sy);
     const __m512d w01 = _mm512_mul_pd(sx, ty), w11 = _mm512_mul_pd(tx, ty);
-    const __m512d u = bilinear8(fu, cell, row, w00, w10, w01, w11);
-    const __m512d v = bilinear8(fv, cell, row, w00, w10, w01, w11);
-    const __m512d x = _mm512_add_pd(_mm512_add_pd(px, _mm512_mul_pd(u, dt)), _mm512_mul_pd(spread, widen8(dw_x + i)));
-    const __m512d y = _mm512_add_pd(_mm512_add_pd(py, _mm512_mul_pd(v, dt)), _mm512_mul_pd(spread, widen8(dw_y + i)));
-    _mm512_storeu_pd(x_out + i, x);
-    _mm512_storeu_pd(y_out + i, y);
-    const __m512d pz = _mm512_loadu_pd(zs + i);
-    _mm512_storeu_pd(z_out + i, kDraws == 3 ? _mm512_add_pd(pz, _mm512_mul_pd(spread, widen8(dw_z + i))) : pz);
+    const __m512d u = bilinear8(a.u, cell, a.nx, w00, w10, w01, w11);
+    const __m512d v = bilinear8(a.v, cell, a.nx, w00, w10, w01, w11);
+    const __m512d x = _mm512_add_pd(_mm512_add_pd(px, _mm512_mul_pd(u, dt)), _mm512_mul_pd(spread, widen8(a.dw_x + i)));
+    const __m512d y = _mm512_add_pd(_mm512_add_pd(py, _mm512_mul_pd(v, dt)), _mm512_mul_pd(spread, widen8(a.dw_y + i)));
+    _mm512_storeu_pd(a.x_out + i, x);
+    _mm512_storeu_pd(a.y_out + i, y);
+    const __m512d pz = _mm512_loadu_pd(a.zs + i);
+    _mm512_storeu_pd(a.z_out + i, kDraws == 3 ? _mm512_add_pd(pz, _mm512_mul_pd(spread, widen8(a.dw_z + i))) : pz);
     lo_x = _mm512_min_pd(x, lo_x);
     hi_x = _mm512_max_pd(x, hi_x);
     lo_y = _mm512_min_pd(y, lo_y);
