@@ -8,6 +8,7 @@ add_library(plume_vehicles_core STATIC
   siz_t.cpp
   siz_f.cpp
   swarm_siz_f.cpp
+  swarm_siz_f_mean_flow.cpp
   find_plume.cpp
   maintain_plume.cpp
   reacquire_plume.cpp

@@ -16,12 +16,14 @@ void LcdpQueue::clear() {
   by_time_.clear();
   upflow_heap_.clear();
   upflow_keys_m_.clear();
+  flow_unit_sum_.setZero();
 }
 
 void LcdpQueue::push(const Lcdp& lcdp) {
   assert(lcdp.index == by_time_.size() && "LCDP indices must count 0, 1, 2, ...");
   assert((!time_ordered_ || by_time_.empty() || lcdp.t_s >= by_time_.back().t_s) && "LCDPs arrive in time order");
   by_time_.push_back(lcdp);
+  flow_unit_sum_ += Eigen::Vector2d(std::cos(lcdp.flow_direction_rad), std::sin(lcdp.flow_direction_rad));
   upflow_keys_m_.push_back(upflow_key_m(lcdp.p_m));
   upflow_heap_.push_back(lcdp.index);
   std::push_heap(upflow_heap_.begin(), upflow_heap_.end(),
@@ -55,6 +57,11 @@ void LcdpQueue::set_flow_direction(double flow_direction_rad) {
 const Lcdp& LcdpQueue::most_upflow() const {
   assert(!upflow_heap_.empty());
   return by_time_[upflow_heap_.front()];
+}
+
+double LcdpQueue::mean_flow_direction_rad() const {
+  if (flow_unit_sum_.squaredNorm() == 0.0) return flow_direction_rad_;
+  return std::atan2(flow_unit_sum_.y(), flow_unit_sum_.x());
 }
 
 void LcdpQueue::upflow_order(std::vector<Lcdp>& out) const {

@@ -10,6 +10,9 @@
 //    most up-flow point under the flow as measured now.
 // Ties in the up-flow key go to the more recent LCDP (it carries the fresher
 // information). Capacity is reserved up front: no allocation in steady state.
+// The queue also sums the unit vectors of its LCDPs' flow directions (each
+// measured at that LCDP's last detection), so the mean flow over the LCDPs
+// is O(1) (the cooperative declarator's up-flow, swarm_mean_flow_siz_f.h).
 #include <cstddef>
 #include <vector>
 
@@ -47,6 +50,9 @@ class LcdpQueue {
   double upflow_key_m(const Eigen::Vector2d& p_m) const { return upflow_unit_.dot(p_m); }
   // The most up-flow LCDP under the current flow direction (heap top). Requires !empty().
   const Lcdp& most_upflow() const;
+  // Circular mean of the LCDPs' flow directions, atan2(Σ sin θ_i, Σ cos θ_i);
+  // the current flow direction if the queue is empty or the sum vanishes.
+  double mean_flow_direction_rad() const;
   // The whole queue in current up-flow order, most up-flow first (for figures
   // and tests; sorts a copy into out).
   void upflow_order(std::vector<Lcdp>& out) const;
@@ -60,6 +66,7 @@ class LcdpQueue {
   std::vector<std::uint32_t> upflow_heap_;  // indices into by_time_
   std::vector<double> upflow_keys_m_;       // upflow_key_m() of each LCDP under the current flow
   double flow_direction_rad_ = 0.0;
+  Eigen::Vector2d flow_unit_sum_ = Eigen::Vector2d::Zero();  // Σ (cos θ_i, sin θ_i), arrival order
   Eigen::Vector2d upflow_unit_ = Eigen::Vector2d(-1.0, 0.0);
 };
 

@@ -5,6 +5,9 @@
 
 namespace plume::vehicles {
 
+// eq. (7)'s survivors around a centre: the LCDPs with |p_i − centre| <= radius_m.
+std::uint32_t lcdps_within(const LcdpQueue& queue, const Eigen::Vector2d& centre_m, double radius_m);
+
 struct SizFParams {
   bool enabled = true;
   double epsilon_m = 6.0;  // ε_F, zone radius (paper: 6 m), bounds (0, 100]

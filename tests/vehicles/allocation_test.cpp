@@ -9,6 +9,10 @@
 
 #include "tests/vehicles/agent_driver.h"
 #include "tests/vehicles/synthetic_plume.h"
+#include "vehicles/siz_f.h"
+#include "vehicles/siz_t.h"
+#include "vehicles/swarm_siz_f.h"
+#include "vehicles/swarm_siz_f_mean_flow.h"
 
 namespace {
 std::atomic<bool> g_counting{false};
@@ -50,6 +54,43 @@ TEST(VehicleAgentAllocation, PlanAndAbsorbAllocateNothingThroughAWholeMission) {
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(periods, 1000);
   EXPECT_EQ(a.declarations().size(), 2u);
+}
+
+// The same with the cooperative declarators reading a swarm queue that a
+// neighbour's LCDPs join every 20 s, as the world relays them.
+TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothing) {
+  MissionContext m;
+  m.home_m = Eigen::Vector2d(80, -30);
+  AgentParts parts;
+  parts.declarators.push_back(std::make_unique<SizT>(SizTParams{}));
+  parts.declarators.push_back(std::make_unique<SizF>(SizFParams{}));
+  parts.declarators.push_back(std::make_unique<SwarmSizF>(SwarmSizFParams{}));
+  parts.declarators.push_back(std::make_unique<SwarmSizFMeanFlow>(SwarmSizFMeanFlowParams{}));
+  VehicleAgent a(AgentParams{}, m, std::move(parts));
+  testing::SyntheticPlume plume;
+  plume.detect_probability = 0.3;
+  std::array<Pose, 10> poses;
+  std::array<Sample, 10> samples;
+  long periods = 0;
+  std::uint32_t relayed = 0;
+  g_allocations = 0;
+  while (!a.mission_complete()) {
+    g_counting = true;
+    if (periods % 200 == 0) a.add_swarm_lcdp({a.pose().t_s, Eigen::Vector2d(21.0 + 0.1 * relayed, 0.5), 0.1, relayed++, 1, 7});
+    a.plan_period(10, 0.01, poses.data());
+    g_counting = false;
+    for (int j = 0; j < 10; ++j) samples[j] = plume.sample(poses[j]);
+    g_counting = true;
+    a.absorb(samples.data(), 10);
+    g_counting = false;
+    a.clear_events();
+    ++periods;
+  }
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(relayed, 5u);
+  int cooperative = 0;
+  for (const Declaration& d : a.declarations()) cooperative += d.declarator == "swarm_siz_f_mean_flow";
+  EXPECT_EQ(cooperative, 1);
 }
 
 }  // namespace
