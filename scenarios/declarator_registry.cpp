@@ -6,6 +6,7 @@
 #include "vehicles/siz_f.h"
 #include "vehicles/siz_t.h"
 #include "vehicles/swarm_siz_f.h"
+#include "vehicles/swarm_siz_f_mean_flow.h"
 #include "vehicles/vehicle_config.h"
 
 namespace plume::scenarios {
@@ -58,6 +59,11 @@ vehicles::SwarmSizFParams swarm_siz_f_params(const json& p) {
   return s;
 }
 
+vehicles::SwarmSizFMeanFlowParams swarm_siz_f_mean_flow_params(const json& p) {
+  const auto f = params_from<vehicles::SizFParams>(p);
+  return {f.epsilon_m, f.n_min};
+}
+
 DeclaratorRegistry with_built_in_declarators() {
   DeclaratorRegistry r("declarator");
   r.add({"siz_t", params_schema_of("siz_t"), nullptr,
@@ -88,6 +94,18 @@ DeclaratorRegistry with_built_in_declarators() {
            return label;
          },
          [](const json& p) { return std::make_unique<vehicles::SwarmSizF>(swarm_siz_f_params(p)); }});
+  // The cooperative SIZ_F ordered by the LCDPs' mean flow: siz_f's parameters and bounds.
+  r.add({"swarm_siz_f_mean_flow", params_schema_of("siz_f"), nullptr,
+         [](const json& p) {
+           const auto s = swarm_siz_f_mean_flow_params(p);
+           char buf[128];
+           std::snprintf(buf, sizeof buf, "over the swarm's LCDPs along their mean flow, ε_F = %g m, N_min = %d",
+                         s.epsilon_m, s.n_min);
+           return std::string(buf);
+         },
+         [](const json& p) {
+           return std::make_unique<vehicles::SwarmSizFMeanFlow>(swarm_siz_f_mean_flow_params(p));
+         }});
   return r;
 }
 

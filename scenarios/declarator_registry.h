@@ -7,9 +7,11 @@
 // under its name (summary.json, table.md, the report).
 //
 // SIZ_T ("siz_t"), SIZ_F ("siz_f") and the cooperative SIZ_F over the
-// swarm's LCDPs ("swarm_siz_f", vehicles/swarm_siz_f.h) are registered here
-// like any other; their parameter schemas are the scenario schema's siz_t /
-// siz_f groups without "enabled" (swarm_siz_f takes siz_f's). A study's
+// swarm's LCDPs, ordered by the flow measured now ("swarm_siz_f",
+// vehicles/swarm_siz_f.h) or by the LCDPs' mean flow ("swarm_siz_f_mean_flow",
+// vehicles/swarm_siz_f_mean_flow.h), are registered here like any other;
+// their parameter schemas are the scenario schema's siz_t / siz_f groups
+// without "enabled" (both cooperative ones take siz_f's). A study's
 // host adds its own before run_host():
 //
 //   plume::scenarios::declarator_registry().add({"my_declarator", schema, check, label,
@@ -23,7 +25,8 @@ namespace plume::scenarios {
 using DeclaratorType = PartType<vehicles::Declarator>;
 using DeclaratorRegistry = NamedRegistry<vehicles::Declarator>;
 
-// The process's registry, holding siz_t, siz_f and swarm_siz_f from the first call on.
+// The process's registry, holding siz_t, siz_f, swarm_siz_f and
+// swarm_siz_f_mean_flow from the first call on.
 DeclaratorRegistry& declarator_registry();
 
 }  // namespace plume::scenarios

@@ -40,7 +40,7 @@ constexpr std::size_t kCycle = sizeof kDeclaratorColours / sizeof kDeclaratorCol
 std::size_t declarator_slot(std::string_view name) {
   if (name == "siz_t") return 0;
   if (name == "siz_f") return 1;
-  if (name == "swarm_siz_f") return 3;  // the cooperative declarator: its own, fixed entry
+  if (name == "swarm_siz_f" || name == "swarm_siz_f_mean_flow") return 3;  // the cooperative declarators: a fixed entry
   // std::hash of a string is not specified across libraries; a fixed sum is.
   std::size_t h = 0;
   for (const char c : name) h = h * 31 + static_cast<unsigned char>(c);
@@ -59,6 +59,7 @@ MarkerShape declarator_marker(std::string_view declarator) {
 
 std::string declarator_display_name(std::string_view declarator) {
   if (declarator == "swarm_siz_f") return "Cooperative SIZ_F";
+  if (declarator == "swarm_siz_f_mean_flow") return "Cooperative SIZ_F (mean flow)";
   std::string s(declarator);
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;

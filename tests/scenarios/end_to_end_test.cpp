@@ -88,7 +88,7 @@ TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDe
     double first_s = std::numeric_limits<double>::infinity();
     for (const VehicleRunResult& v : a.vehicles)
       for (const DeclarationRecord& d : v.declarations)
-        if (d.declarator == "swarm_siz_f") first_s = std::min(first_s, d.t_s);
+        if (d.declarator == "swarm_siz_f_mean_flow") first_s = std::min(first_s, d.t_s);
     ASSERT_TRUE(std::isfinite(first_s)) << "run " << run << ": no cooperative declaration";
     ASSERT_EQ(a.vehicles.size(), b.vehicles.size());
     for (std::size_t k = 0; k < a.vehicles.size(); ++k) {
@@ -110,7 +110,7 @@ TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDe
           << "run " << run << " " << a.vehicles[k].id;
       EXPECT_GE(b.vehicles[k].end_t_s, a.vehicles[k].end_t_s);
       for (const DeclarationRecord& d : b.vehicles[k].declarations)
-        own_declarations_after += d.t_s > first_s && d.declarator != "swarm_siz_f";
+        own_declarations_after += d.t_s > first_s && d.declarator != "swarm_siz_f_mean_flow";
     }
   }
   EXPECT_GT(own_declarations_after, 0);  // the vehicles' own SIZ_T / SIZ_F go on declaring

@@ -25,11 +25,14 @@ namespace {
 using json = nlohmann::json;
 
 // FNV-1a (scenario_digest.h) over the runs.jsonl lines of runs [0, runs) of a shipped scenario
-// cut to a mission of t_max_s.
-std::string lines_digest(const char* file, double t_max_s, std::uint32_t runs) {
+// cut to a mission of t_max_s; with `cooperative`, every vehicle's third declarator replaced by it.
+std::string lines_digest(const char* file, double t_max_s, std::uint32_t runs, const json& cooperative = nullptr) {
   std::ifstream in(testing::source_dir() / "scenarios" / file);
   json doc = json::parse(in);
   doc["mission"]["t_max_s"] = t_max_s;
+  if (!cooperative.is_null()) {
+    for (json& v : doc["vehicles"]) v["declarators"][2] = cooperative;
+  }
   const Scenario s = scenario_from_json(doc, file);
   const LineIdentity identity{"-", s.master_seed};  // the lines, not the digest
   std::string lines;
@@ -48,7 +51,13 @@ TEST(ResultsRevision, PinnedRunsAreTheOnesThisRevisionMakes) {
   const std::string bump = "these runs changed: bump kResultsRevision (now " + std::to_string(kResultsRevision) +
                            ") in scenarios/results_revision.h, say why there, and re-pin";
   EXPECT_EQ(lines_digest("paper_table1.json", 400.0, 2), "c171efa05ead1a84") << bump;
-  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1), "f7e0db504cdaca90") << bump;
+  // Re-pinned when swarm3_coop.json came to name swarm_siz_f_mean_flow (a
+  // change of the file, not of the code: the pin below is unchanged).
+  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1), "95b85117ddea2897") << bump;
+  // swarm3_coop.json as it was before it named swarm_siz_f_mean_flow (swarm_siz_f,
+  // ε_F 6 m, N_min 4, ordered by the flow measured now): its runs are unchanged.
+  const json swarm_siz_f = json::parse(R"({"name": "swarm_siz_f", "params": {"epsilon_m": 6.0, "n_min": 4}})");
+  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1, swarm_siz_f), "f7e0db504cdaca90") << bump;
 }
 
 TEST(ResultsRevision, IsPartOfTheScenarioDigest) {

@@ -65,9 +65,9 @@ TEST(SwarmSettings, DefaultsWrittenOutLeaveTheDigestAloneSetOnesChangeIt) {
 TEST(SwarmSettings, TheCooperativeDeclaratorIsNamedInTheDeclaratorsList) {
   const Scenario s = load_scenario_file(testing::source_dir() / "scenarios/swarm3_coop.json");
   for (const VehicleSpec& v : s.vehicles) {
-    EXPECT_EQ(declarator_names(v), (std::vector<std::string>{"siz_t", "siz_f", "swarm_siz_f"})) << v.id;
-    EXPECT_EQ(v.declarators[2].params.at("epsilon_m"), 6.0) << v.id;
-    EXPECT_EQ(declarator_labels(v)[2].second.rfind("over the swarm's LCDPs, ε_F = 6 m, N_min = ", 0), 0u);
+    EXPECT_EQ(declarator_names(v), (std::vector<std::string>{"siz_t", "siz_f", "swarm_siz_f_mean_flow"})) << v.id;
+    EXPECT_EQ(v.declarators[2].params.at("epsilon_m"), 7.0) << v.id;
+    EXPECT_EQ(declarator_labels(v)[2].second, "over the swarm's LCDPs along their mean flow, ε_F = 7 m, N_min = 4");
   }
   // Its params are siz_f's, with siz_f's bounds; the old group is gone.
   try {
