@@ -26,7 +26,6 @@ add_library(plume_components STATIC
   message_types.cpp
   dds/dds_bus.cpp
   dds/participant_pool.cpp
-  dds/key_filter.cpp
   dds/discovery.cpp
   dds/qos_mismatch.cpp
   dds/security_properties.cpp

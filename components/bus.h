@@ -84,7 +84,19 @@ class Bus {
   // so both ends of a topic agree by construction.
   template <class T>
   Publisher<T> advertise(const Topic<T>& topic) {
-    return Publisher<T>(make_writer(topic.name, type_ops<T>(), topic.qos));
+    return advertise_to_key(topic, std::string());
+  }
+
+  // advertise() for the samples of one key only — those whose first member,
+  // every keyed topic's key (idl/README.md), is `key` (empty: any). Readers
+  // of every key (subscribe) get them as from advertise(); a reader of one
+  // key (subscribe_to_key) gets them only if it is this key's. The in-process
+  // bus delivers them to every reader; on Fast DDS the writer publishes in the
+  // key's partition, which only that key's readers read, so no other key's
+  // reader is ever sent them (dds/key_partition.h).
+  template <class T>
+  Publisher<T> advertise_to_key(const Topic<T>& topic, const std::string& key) {
+    return Publisher<T>(make_writer(topic.name, type_ops<T>(), topic.qos, key));
   }
 
   // `handler(const T&)` or `handler(const T&, const SampleOrigin&)` is
@@ -96,12 +108,14 @@ class Bus {
     return subscribe_to_key(topic, std::string(), std::forward<Handler>(handler));
   }
 
-  // subscribe() for a reader that needs the samples of one key only: those
-  // whose first member — every keyed topic's key (idl/README.md) — equals
-  // `key` (empty: every sample). A bus may still deliver other keys' samples
-  // (the in-process bus delivers all), so the handler keeps its own check;
-  // what a bus gains is not handling them: Fast DDS drops them in the reader,
-  // before its history, the listener and the handler (dds/key_filter.h).
+  // subscribe() for a reader that needs the samples of one key only: what
+  // writers advertised for that key (advertise_to_key) publish (empty key:
+  // every sample of every writer). A bus may still deliver other keys'
+  // samples (the in-process bus delivers all, and a peer may write anything
+  // in a key's partition), so the handler keeps its own check; what Fast DDS
+  // gains is that such a reader matches only that key's writers, so the
+  // others' samples never travel to it (dds/key_partition.h). On Fast DDS it
+  // does not match writers of the plain advertise().
   template <class T, class Handler>
   Subscriber<T> subscribe_to_key(const Topic<T>& topic, const std::string& key, Handler&& handler) {
     using H = std::decay_t<Handler>;
@@ -145,7 +159,8 @@ class Bus {
  protected:
   virtual std::shared_ptr<detail::WriterImpl> make_writer(const std::string& topic,
                                                           const TypeOps& ops,
-                                                          const TopicQos& qos) = 0;
+                                                          const TopicQos& qos,
+                                                          const std::string& key) = 0;
   virtual std::shared_ptr<detail::ReaderImpl> make_reader(const std::string& topic,
                                                           const TypeOps& ops,
                                                           const TopicQos& qos,

@@ -125,7 +125,8 @@ std::shared_ptr<InProcessBus::Topic> InProcessBus::topic_for(const std::string& 
 
 std::shared_ptr<detail::WriterImpl> InProcessBus::make_writer(const std::string& topic,
                                                               const TypeOps& ops,
-                                                              const TopicQos& qos) {
+                                                              const TopicQos& qos,
+                                                              const std::string& /*key: every reader gets it*/) {
   return std::make_shared<Writer>(topic_for(topic, ops), qos.durability == Durability::kTransientLocal, origin_);
 }
 

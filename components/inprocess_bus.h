@@ -33,7 +33,7 @@ class InProcessBus final : public Bus {
 
  protected:
   std::shared_ptr<detail::WriterImpl> make_writer(const std::string& topic, const TypeOps& ops,
-                                                  const TopicQos& qos) override;
+                                                  const TopicQos& qos, const std::string& key) override;
   std::shared_ptr<detail::ReaderImpl> make_reader(const std::string& topic, const TypeOps& ops,
                                                   const TopicQos& qos, const std::string& key,
                                                   detail::ErasedHandler handler) override;

@@ -17,7 +17,6 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
-#include <cstdlib>
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -26,7 +25,7 @@
 #include <utility>
 #include <vector>
 
-#include "components/dds/key_filter.h"
+#include "components/dds/key_partition.h"
 #include "components/dds/participant_pool.h"
 #include "components/dds/qos_mismatch.h"
 #include "components/dds/ros2_wire_type.h"
@@ -37,17 +36,6 @@ namespace plume::components {
 namespace fdds = eprosima::fastdds::dds;
 
 namespace {
-
-// Readers a writer evaluates key filters for when it does (the profiles' 256 instances).
-constexpr std::uint32_t kMaxFilteringReaders = 256;
-
-bool writer_filters_enabled() {
-  static const bool on = [] {
-    const char* v = std::getenv("PLUME_DDS_WRITER_FILTERS");
-    return v != nullptr && std::string(v) == "1";
-  }();
-  return on;
-}
 
 // Keyless (ROS 2 mode) topics have one instance: their profiles hold as
 // many samples in it as keyed ones hold in all instances (plume_profiles.xml).
@@ -81,20 +69,6 @@ fdds::Topic& topic_on(fdds::DomainParticipant& participant, const std::string& w
   return *topic;
 }
 
-// The reader's view of `topic` that passes only samples of `key`
-// (dds/key_filter.h). Like topics, one per participant and key, kept.
-fdds::TopicDescription& keyed_view(fdds::DomainParticipant& participant, fdds::Topic& topic,
-                                   const std::string& key) {
-  static std::mutex m;
-  std::lock_guard<std::mutex> lock(m);
-  const std::string name = topic.get_name() + "|key=" + key;
-  if (auto* existing = participant.lookup_topicdescription(name)) return *existing;
-  auto* view = participant.create_contentfilteredtopic(name, &topic, dds::kKeyFilterExpression, {key},
-                                                       dds::kKeyFilterClass);
-  if (!view) throw std::runtime_error("cannot create the DDS key filter of " + topic.get_name() + " for " + key);
-  return *view;
-}
-
 }  // namespace
 
 struct DdsBus::Impl {
@@ -112,6 +86,7 @@ struct DdsBus::Impl {
     void on_data_available(fdds::DataReader*) override { impl->deliver_on_transport_thread(); }
   };
   struct ReaderState {
+    fdds::Subscriber* subscriber = nullptr;  // the bus's, or the reader's own (a key's partition)
     fdds::DataReader* reader = nullptr;
     const TypeOps* ops = nullptr;
     detail::ErasedHandler handler;
@@ -223,9 +198,13 @@ namespace {
 
 class DdsWriter final : public detail::WriterImpl {
  public:
-  DdsWriter(std::shared_ptr<DdsBus::Impl> impl, fdds::DataWriter* writer)
-      : impl_(std::move(impl)), writer_(writer) {}
-  ~DdsWriter() override { impl_->publisher->delete_datawriter(writer_); }
+  // `publisher`: the bus's, or one of the writer's own (a key's partition), deleted with it.
+  DdsWriter(std::shared_ptr<DdsBus::Impl> impl, fdds::Publisher* publisher, fdds::DataWriter* writer)
+      : impl_(std::move(impl)), publisher_(publisher), writer_(writer) {}
+  ~DdsWriter() override {
+    publisher_->delete_datawriter(writer_);
+    if (publisher_ != impl_->publisher) impl_->participant->delete_publisher(publisher_);
+  }
   std::size_t matched_readers() const override {
     fdds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
@@ -240,6 +219,7 @@ class DdsWriter final : public detail::WriterImpl {
 
  private:
   std::shared_ptr<DdsBus::Impl> impl_;
+  fdds::Publisher* publisher_;
   fdds::DataWriter* writer_;
 };
 
@@ -268,7 +248,8 @@ class DdsReader final : public detail::ReaderImpl {
     for (auto& r : impl_->readers)
       if (r == state_.get()) r = nullptr;
     impl_->compact();
-    impl_->subscriber->delete_datareader(state_->reader);
+    state_->subscriber->delete_datareader(state_->reader);
+    if (state_->subscriber != impl_->subscriber) impl_->participant->delete_subscriber(state_->subscriber);
     state_->ops->delete_sample(state_->sample);
   }
 
@@ -316,39 +297,55 @@ std::string DdsBus::wire_topic_name(const std::string& topic) const {
   return options_.ros2_naming ? "rt/" + topic : topic;
 }
 
-std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic,
-                                                        const TypeOps& ops, const TopicQos& qos) {
+// A key's writer publishes in the bus's own partition (none, or its identity
+// under DDS Security) and in the key's, where only that key's readers read.
+std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic, const TypeOps& ops,
+                                                        const TopicQos& qos, const std::string& key) {
   auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
   const char* profile = profile_for(qos, options_.ros2_naming);
   fdds::DataWriterQos writer_qos;
   if (impl_->publisher->get_datawriter_qos_from_profile(profile, writer_qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(std::string("no Fast DDS data writer profile ") + profile);
   }
-  // Writers leave readers' key filters to the readers (Fast DDS's default is
-  // to filter for up to 32 readers): filtering in the world's SensorReading
-  // writer cut a 10-vehicle round's messages from N^2 to 2N, but with 31 or
-  // 32 vehicles Fast DDS 2.9.1 stopped delivering to every vehicle after 100
-  // to 300 rounds (docs/dds_delivery.md). PLUME_DDS_WRITER_FILTERS=1
-  // turns it on, for measuring.
-  writer_qos.writer_resource_limits().reader_filters_allocation.maximum = writer_filters_enabled() ? kMaxFilteringReaders : 0;
-  auto* writer = impl_->publisher->create_datawriter(&t, writer_qos);
-  if (!writer) throw std::runtime_error("cannot create DDS writer on " + t.get_name());
-  return std::make_shared<DdsWriter>(impl_, writer);
+  fdds::Publisher* publisher = impl_->publisher;
+  if (!key.empty()) {
+    fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+    publisher_qos.partition().push_back(options_.security.enabled() ? options_.security.identity.c_str() : "");
+    publisher_qos.partition().push_back(dds::key_partition(key).c_str());
+    publisher = impl_->participant->create_publisher(publisher_qos);
+    if (!publisher) throw std::runtime_error("cannot create the DDS publisher of " + t.get_name() + " for " + key);
+  }
+  auto* writer = publisher->create_datawriter(&t, writer_qos);
+  if (!writer) {
+    if (publisher != impl_->publisher) impl_->participant->delete_publisher(publisher);
+    throw std::runtime_error("cannot create DDS writer on " + t.get_name() + (key.empty() ? "" : " for " + key));
+  }
+  return std::make_shared<DdsWriter>(impl_, publisher, writer);
 }
 
+// A key's reader reads the key's partition alone (dds/key_partition.h).
 std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic,
                                                         const TypeOps& ops, const TopicQos& qos,
                                                         const std::string& key,
                                                         detail::ErasedHandler handler) {
   auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);
-  fdds::TopicDescription& read_from = key.empty() ? t : keyed_view(*impl_->participant, t, key);
   auto state = std::make_unique<Impl::ReaderState>();
+  state->subscriber = impl_->subscriber;
+  if (!key.empty()) {
+    fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    subscriber_qos.partition().push_back(dds::key_partition(key).c_str());
+    state->subscriber = impl_->participant->create_subscriber(subscriber_qos);
+    if (!state->subscriber) throw std::runtime_error("cannot create the DDS subscriber of " + t.get_name() + " for " + key);
+  }
   const bool on_transport = impl_->delivery == DdsDelivery::kTransportThread;
   state->listener.impl = impl_.get();
-  state->reader = impl_->subscriber->create_datareader_with_profile(
-      &read_from, profile_for(qos, options_.ros2_naming), on_transport ? &state->listener : nullptr,
+  state->reader = state->subscriber->create_datareader_with_profile(
+      &t, profile_for(qos, options_.ros2_naming), on_transport ? &state->listener : nullptr,
       on_transport ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
-  if (!state->reader) throw std::runtime_error("cannot create DDS reader on " + t.get_name());
+  if (!state->reader) {
+    if (state->subscriber != impl_->subscriber) impl_->participant->delete_subscriber(state->subscriber);
+    throw std::runtime_error("cannot create DDS reader on " + t.get_name() + (key.empty() ? "" : " for " + key));
+  }
   state->ops = &ops;
   state->handler = std::move(handler);
   state->sample = ops.new_sample();

@@ -28,8 +28,9 @@ struct DdsBusOptions {
   bool ros2_naming = false;
   dds::DdsDiscovery discovery;  // unicast peers or a Discovery Server (UDP transport only)
   // DDS Security (off when security.dir is empty). The bus then publishes in
-  // the partition named after its identity, which its permissions require,
-  // and reads every partition.
+  // the partition named after its identity, which its permissions require
+  // (a key's writer also in the key's partition), and reads every partition
+  // (a key's reader only the key's: dds/key_partition.h).
   dds::DdsSecurity security;
   // kTransportThread: the thread that constructs the bus owns it and must be
   // the one that calls spin_once() and destroys it.
@@ -58,7 +59,7 @@ class DdsBus final : public Bus {
 
  protected:
   std::shared_ptr<detail::WriterImpl> make_writer(const std::string& topic, const TypeOps& ops,
-                                                  const TopicQos& qos) override;
+                                                  const TopicQos& qos, const std::string& key) override;
   std::shared_ptr<detail::ReaderImpl> make_reader(const std::string& topic, const TypeOps& ops,
                                                   const TopicQos& qos, const std::string& key,
                                                   detail::ErasedHandler handler) override;

@@ -17,7 +17,6 @@
 #include <utility>
 
 #include "components/dds/embedded_profiles.h"
-#include "components/dds/key_filter.h"
 #include "components/dds/qos_mismatch.h"
 #include "components/dds/secure_peers.h"
 
@@ -83,11 +82,6 @@ fdds::DomainParticipant& participant_for(std::uint32_t domain_id, DdsTransport t
                                                    : std::string()));
     }
     if (security.enabled()) static_cast<SecurePeers*>(listener)->set_local(slot->guid().guidPrefix);
-    // Writers evaluate their readers' key filters only with the factory at hand.
-    if (slot->register_content_filter_factory(kKeyFilterClass, &key_filter_factory()) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("cannot register the key filter on the Fast DDS participant of domain " +
-                               std::to_string(domain_id));
-    }
   }
   return *slot;
 }

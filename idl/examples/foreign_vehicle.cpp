@@ -18,6 +18,7 @@
 // for VEHICLE_ID; the vehicle then joins a secure run (DDS Security, the
 // README's "Security"): it sets the built-in plugins' properties and
 // publishes in the partition named after its id, as its permissions require.
+// Either way it reads its SensorReadings in the partition "plume/key/<id>".
 //
 // Exits 0 when the world reports the end of the run (RunStatus phase
 // PHASE_FINISHED or PHASE_ABORTED).
@@ -155,6 +156,12 @@ int main(int argc, char** argv) {
   }
   Publisher* pub = participant->create_publisher(pub_qos);
   Subscriber* sub = participant->create_subscriber(sub_qos);
+  // Its readings are published in the partition "plume/key/<id>" (and the
+  // default one): reading there alone, it is sent no other vehicle's
+  // (idl/README.md, "Partitions"); a secure vehicle's permissions allow no other.
+  SubscriberQos reading_sub_qos = SUBSCRIBER_QOS_DEFAULT;
+  reading_sub_qos.partition().push_back(("plume/key/" + id).c_str());
+  Subscriber* reading_sub = participant->create_subscriber(reading_sub_qos);
 
   auto topic = [&](const char* name, TopicDataType* type) {
     TypeSupport ts(type);
@@ -174,7 +181,7 @@ int main(int argc, char** argv) {
   DataWriter* decl_w = pub->create_datawriter(t_decl, writer_qos(false));
   DataReader* info_r = sub->create_datareader(t_info, reader_qos(true));
   DataReader* assignment_r = sub->create_datareader(t_assignment, reader_qos(true));
-  DataReader* reading_r = sub->create_datareader(t_reading, reader_qos(false));
+  DataReader* reading_r = reading_sub->create_datareader(t_reading, reader_qos(false));
   DataReader* status_r = sub->create_datareader(t_status, reader_qos(true));
 
   WaitSet waitset;

@@ -140,7 +140,7 @@ std::string never_came(const Scenario& s, const world::WorldService& world) {
     text += (text.empty() ? "" : "; ") + std::to_string(world.missing_observers()) +
             " observer(s) (the scorer) never announced";
   }
-  return text.empty() ? "everyone announced, but not every reader matched the world's SensorReading writer" : text;
+  return text.empty() ? "everyone announced, but not every vehicle's SensorReading writer matched its vehicle and the observers" : text;
 }
 
 int world_command(const CommonArgs& a, std::size_t observers, double answer_timeout_s, double realtime_speed) {

@@ -1,5 +1,6 @@
 #include "scenarios/security/security_documents.h"
 
+#include "components/dds/key_partition.h"
 #include "components/topics.h"
 
 namespace plume::scenarios::security {
@@ -81,6 +82,30 @@ std::string governance_xml(const GovernanceOptions& o) {
 }
 
 std::string permissions_xml(const Role& role, const std::string& not_before, const std::string& not_after) {
+  std::string partitions = "            <partition>" + role.name + "</partition>\n";
+  // The world's per-vehicle SensorReading writers publish in every vehicle's key partition too.
+  if (role.kind == RoleKind::kWorld) {
+    partitions += "            <partition>" + std::string(components::dds::kKeyPartitionPrefix) + "*</partition>\n";
+  }
+  // Fast DDS takes the first allow_rule that names a topic and checks every
+  // partition of the endpoint against that rule's partitions only: so a
+  // vehicle's SensorReading readers are held to its own key partition by a
+  // rule of their own, ahead of the rule that lets it read everything else.
+  std::string own_readings;
+  if (role.kind == RoleKind::kVehicle) {
+    own_readings = R"(      <allow_rule>
+        <domains><id_range><min>0</min><max>232</max></id_range></domains>
+        <subscribe>
+          <topics>
+)" + topic_list(with_ros2_names({topics::kSensorReading.name}), "            ") +
+                   R"(          </topics>
+          <partitions>
+            <partition>)" + components::dds::key_partition(role.name) + R"(</partition>
+          </partitions>
+        </subscribe>
+      </allow_rule>
+)";
+  }
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
@@ -91,15 +116,14 @@ std::string permissions_xml(const Role& role, const std::string& not_before, con
         <not_before>)" + not_before + R"(</not_before>
         <not_after>)" + not_after + R"(</not_after>
       </validity>
-      <allow_rule>
+)" + own_readings + R"(      <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
         <publish>
           <topics>
 )" + topic_list(published_topics(role.kind), "            ") +
          R"(          </topics>
           <partitions>
-            <partition>)" + role.name + R"(</partition>
-          </partitions>
+)" + partitions + R"(          </partitions>
         </publish>
         <subscribe>
           <topics>

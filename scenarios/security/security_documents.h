@@ -4,13 +4,18 @@
 // permissions document per role (what that identity may publish). Pure text
 // generation; key_maker.h signs and writes them.
 //
-// Roles and what they may publish (every role may subscribe to every topic):
+// Roles and what they may publish:
 //   world     RunInfo, SensorReading, RunStatus, PlumeSnapshot, clock
 //   vehicle   VehicleAnnounce, VehicleState, LcdpEvent, SourceDeclaration
 //   observer  VehicleAnnounce (its "observer" announce) only
 // A role publishes only in the DDS partition named after it ("world", the
 // vehicle id, the observer name), so a vehicle's credentials cannot open a
-// writer that claims another vehicle's partition (components/dds/README.md).
+// writer that claims another vehicle's partition (components/dds/README.md);
+// the world also in the vehicles' key partitions "plume/key/<id>"
+// (components/dds/key_partition.h), where its per-vehicle SensorReading
+// writers publish. Every role may subscribe to every topic in any
+// partition, except that a vehicle may read SensorReading only in its own
+// key partition: its credentials cannot read another vehicle's readings.
 
 #include <cstdint>
 #include <string>

@@ -16,7 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "components/dds/dds_bus.h"
 #include "components/dds/security_properties.h"
+#include "components/topics.h"
 #include "scenarios/bus_run/bus_run.h"
 #include "scenarios/bus_run/process_run.h"
 #include "scenarios/results_runs.h"
@@ -166,15 +168,40 @@ TEST_F(SecureRunTest, KeysGiveEveryRoleVerifiableCredentials) {
   const std::string world = read_file(*keys / "world" / "permissions.xml");
   EXPECT_NE(world.find("<topic>plume/sensor_reading</topic>"), std::string::npos);
   EXPECT_EQ(world.find("<topic>plume/vehicle_state</topic>"), std::string::npos);
+  EXPECT_NE(world.find("<partition>plume/key/*</partition>"), std::string::npos);
   const std::string auv1 = read_file(*keys / "auv1" / "permissions.xml");
   EXPECT_NE(auv1.find("<partition>auv1</partition>"), std::string::npos);
-  EXPECT_EQ(auv1.find("<topic>plume/sensor_reading</topic>"), std::string::npos);
+  // SensorReading only in its subscribe rule, held to its own key partition.
+  const auto publish = auv1.find("<publish>");
+  ASSERT_NE(publish, std::string::npos);
+  EXPECT_EQ(auv1.find("<topic>plume/sensor_reading</topic>", publish), std::string::npos);
+  EXPECT_LT(auv1.find("<topic>plume/sensor_reading</topic>"), auv1.find("<partition>plume/key/auv1</partition>"));
+  EXPECT_EQ(auv1.find("plume/key/auv2"), std::string::npos);
   const std::string scorer = read_file(*keys / "scorer" / "permissions.xml");
   EXPECT_NE(scorer.find("<topic>plume/vehicle_announce</topic>"), std::string::npos);
   EXPECT_EQ(scorer.find("<topic>plume/vehicle_state</topic>"), std::string::npos);
   EXPECT_EQ(fs::status(*keys / "ca.key").permissions() & fs::perms::group_read, fs::perms::none);
   EXPECT_EQ(fs::status(*keys / "auv1" / "key.pem").permissions() & fs::perms::others_read, fs::perms::none);
   EXPECT_EQ(error_of({keys->string(), "auv7"}).find("has no identity 'auv7'") != std::string::npos, true);
+}
+
+// Fast DDS's access control holds a vehicle's SensorReading readers to its
+// own key partition: auv1's credentials open a reader of auv1's readings and
+// none of auv2's, nor one of every vehicle's.
+TEST_F(SecureRunTest, VehicleCredentialsCannotReadAnotherVehiclesReadings) {
+  components::DdsBusOptions o;
+  o.domain_id = components::testing::test_domain_id(90);
+  o.security = {keys->string(), "auv1"};
+  components::DdsBus bus(o);
+  const auto ignore = [](const plume_msgs::msg::SensorReading&) {};
+  auto own = bus.subscribe_to_key(components::topics::kSensorReading, "auv1", ignore);
+  EXPECT_TRUE(own);
+  EXPECT_THROW(bus.subscribe_to_key(components::topics::kSensorReading, "auv2", ignore), std::runtime_error);
+  EXPECT_THROW(bus.subscribe(components::topics::kSensorReading, ignore), std::runtime_error);
+  // The scorer's credentials read every vehicle's.
+  o.security = {keys->string(), "scorer"};
+  components::DdsBus scorer_bus(o);
+  EXPECT_TRUE(scorer_bus.subscribe(components::topics::kSensorReading, ignore));
 }
 
 TEST_F(SecureRunTest, ExpiredOrForeignCertificatesAreRefusedWithTheReason) {

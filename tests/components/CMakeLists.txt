@@ -13,7 +13,6 @@ add_executable(components_tests
   sample_origin_test.cpp
   guarded_type_support_test.cpp
   dds_delivery_test.cpp
-  key_filter_test.cpp
 )
 target_link_libraries(components_tests PRIVATE plume_components_testing GTest::gtest_main plume_warnings)
 target_compile_definitions(components_tests PRIVATE PLUME_LOCKSTEP_PEER="$<TARGET_FILE:lockstep_peer>"

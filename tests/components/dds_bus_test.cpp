@@ -88,9 +88,11 @@ TEST(DdsBus, LateJoiningReaderGetsTransientLocalSample) {
   EXPECT_EQ(got[0].run_seed(), 0xfeedbeefULL);
 }
 
-// A reader of one key gets exactly that key's samples, in order, whether the
-// writer filtered them or not; a plain reader on the same topic still gets
-// every sample; two readers of one key on one participant share its filter.
+// Writers advertised for a key (one per key, as the world's per-vehicle
+// SensorReading writers): a reader of one key matches that key's writer only
+// and gets exactly its samples, in order; two readers of one key on one
+// participant both do; a plain reader on the same topic matches every key's
+// writer and gets every sample; a key's reader never matches a plain writer.
 void expect_keyed_readers_get_their_key_only(bool ros2, std::uint32_t domain) {
   DdsBusOptions options;
   options.domain_id = domain;
@@ -112,15 +114,28 @@ void expect_keyed_readers_get_their_key_only(bool ros2, std::uint32_t domain) {
   auto r1b = other_bus.subscribe_to_key(events, "auv1", record(auv1_again));
   auto r2 = other_bus.subscribe_to_key(events, "auv2", record(auv2));
   auto ra = other_bus.subscribe(events, record(all));
-  auto w = writer_bus.advertise(events);
-  ASSERT_TRUE(spin_both(writer_bus, other_bus, [&] { return w.matched_readers() == 4; }));
-  constexpr std::uint32_t kSamples = 300;
   const char* ids[] = {"auv1", "auv2", "auv3"};
+  std::vector<Publisher<msg::LcdpEvent>> w;
+  for (const char* id : ids) w.push_back(writer_bus.advertise_to_key(events, id));
+  auto plain = writer_bus.advertise(events);
+  // auv1's writer: the two auv1 readers and the plain one; auv2's: its reader
+  // and the plain one; auv3's and the plain writer: the plain reader only.
+  ASSERT_TRUE(spin_both(writer_bus, other_bus, [&] {
+    return w[0].matched_readers() == 3 && w[1].matched_readers() == 2 && w[2].matched_readers() == 1 &&
+           plain.matched_readers() == 1 && r1.matched_writers() == 1 && r2.matched_writers() == 1 &&
+           ra.matched_writers() == 4;
+  })) << w[0].matched_readers() << " " << w[1].matched_readers() << " " << w[2].matched_readers() << " "
+      << plain.matched_readers();
+  spin_both(writer_bus, other_bus, [] { return false; }, 300ms);  // no late match either
+  EXPECT_EQ(w[1].matched_readers(), 2u);
+  EXPECT_EQ(w[2].matched_readers(), 1u);
+  EXPECT_EQ(plain.matched_readers(), 1u);
+  constexpr std::uint32_t kSamples = 300;
   for (std::uint32_t i = 0; i < kSamples; ++i) {
     msg::LcdpEvent e;
     e.vehicle_id(ids[i % 3]);
     e.index(i);
-    w.publish(e);
+    w[i % 3].publish(e);
     if (i % 10 == 9) {
       keyed_bus.spin_once(std::chrono::microseconds(0));
       other_bus.spin_once(std::chrono::microseconds(200));
@@ -148,6 +163,17 @@ TEST(DdsBus, ReaderOfOneKeyGetsThatKeysSamplesOnly) {
 
 TEST(DdsBus, ReaderOfOneKeyGetsThatKeysSamplesOnlyWithRos2Naming) {
   expect_keyed_readers_get_their_key_only(true, testing::test_domain_id(5));
+}
+
+TEST(DdsBus, AKeyWithAPartitionWildcardIsRefused) {
+  DdsBusOptions options;
+  options.domain_id = testing::test_domain_id(6);
+  DdsBus bus(options);
+  const Topic<msg::LcdpEvent> events{"plume/test_wildcard"};
+  for (const char* key : {"*", "auv?", "auv[12]", "a\\b"}) {
+    EXPECT_THROW(bus.advertise_to_key(events, key), std::invalid_argument) << key;
+    EXPECT_THROW(bus.subscribe_to_key(events, key, [](const msg::LcdpEvent&) {}), std::invalid_argument) << key;
+  }
 }
 
 TEST(DdsBus, Ros2NamingPrefixesTopics) {

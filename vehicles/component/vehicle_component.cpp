@@ -33,7 +33,7 @@ VehicleComponent::VehicleComponent(components::Bus& bus, VehicleComponentConfig 
       declaration_out_(bus.advertise(topics::kSourceDeclaration)),
       info_in_(bus.subscribe(topics::kRunInfo,
                              [this](const msg::RunInfo& i, const components::SampleOrigin& o) { on_info(i, o); })),
-      // Its own readings only: over DDS the others are dropped before the handler.
+      // Its own readings only: over DDS it matches the world's writer for its id alone.
       reading_in_(bus.subscribe_to_key(topics::kSensorReading, config_.id,
                                        [this](const msg::SensorReading& r, const components::SampleOrigin& o) {
                                          on_reading(r, o);

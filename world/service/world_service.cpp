@@ -27,9 +27,9 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
       master_(config_.lockstep),
       window_{config_.spin_up_s, config_.t_max_s, config_.steps_per_period * config_.plume.dt_s},
       senders_("plume world (run " + config_.run_id + ")"),
+      bus_(bus),
       info_out_(bus.advertise(topics::kRunInfo)),
       assignment_out_(bus.advertise(topics::kVehicleAssignment)),
-      reading_out_(bus.advertise(topics::kSensorReading)),
       status_out_(bus.advertise(topics::kRunStatus)),
       snapshot_out_(bus.advertise(topics::kPlumeSnapshot)),
       clock_out_(config_.publish_clock ? bus.advertise(topics::kClock)
@@ -67,6 +67,8 @@ WorldService::WorldService(components::Bus& bus, WorldServiceConfig config)
     known.push_back({id, names == config_.vehicle_declarators.end() ? std::vector<std::string>{} : names->second});
   }
   limits_ = sample_limits(info, std::move(known));
+  // Before any delivery: a DDS writer is not made inside a receive thread's handler.
+  for (const auto& id : config_.vehicle_ids) reading_writer(id);
   info_out_.publish(info);
   for (msg::VehicleAssignment a : config_.assignments) {
     const std::string id = a.vehicle_id().to_string();
@@ -103,6 +105,7 @@ void WorldService::on_announce(const msg::VehicleAnnounce& a, const components::
   if (!senders_.bind(id, origin, "VehicleAnnounce")) return;
   if (!master_.add_participant(id)) return;
   auto& slot = vehicles_[id];
+  slot.reading_out = &reading_writer(id);
   const auto depth = config_.vehicle_depth_m.find(id);
   slot.instrument = std::make_unique<Instrument>(config_.instrument, instrument_seed_for(config_.run_seed, id),
                                                  depth == config_.vehicle_depth_m.end() ? std::nullopt : depth->second);
@@ -270,10 +273,24 @@ void WorldService::start_mission(Clock::time_point now) {
   publish_round(now);
 }
 
+components::Publisher<msg::SensorReading>& WorldService::reading_writer(const std::string& id) {
+  auto& writer = readings_out_[id];
+  if (!writer) writer = bus_.advertise_to_key(topics::kSensorReading, id);
+  return writer;
+}
+
+// Each seated vehicle's writer has matched that vehicle and every observer.
+bool WorldService::readings_matched() const {
+  for (const auto& id : master_.live()) {
+    if (vehicles_.at(id).reading_out->matched_readers() < 1 + config_.expected_observers) return false;
+  }
+  return true;
+}
+
 void WorldService::publish_reading(const std::string& id) {
   auto& slot = vehicles_.at(id);
   slot.reading.period(period_);
-  reading_out_.publish(slot.reading);
+  slot.reading_out->publish(slot.reading);
 }
 
 void WorldService::publish_round(Clock::time_point now) {
@@ -338,7 +355,7 @@ void WorldService::step(Clock::time_point now) {
   switch (phase_) {
     case phases::PHASE_WAITING:
       if (master_.live().size() >= config_.expected_vehicles && observers_.size() >= config_.expected_observers &&
-          reading_out_.matched_readers() >= config_.expected_vehicles + config_.expected_observers) {
+          readings_matched()) {
         spin_up();
       } else if (next_waiting_status_ == Clock::time_point{}) {
         next_waiting_status_ = now + std::chrono::seconds(1);

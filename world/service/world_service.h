@@ -62,8 +62,8 @@ struct WorldServiceConfig {
   std::vector<plume_msgs::msg::VehicleAssignment> assignments;
   // Listeners that must see every reading from the start (the scorer). They
   // announce themselves with VehicleAnnounce.kind KIND_OBSERVER once they have
-  // matched every writer they read; the run starts when all have, and the
-  // SensorReading writer has matched vehicles + observers.
+  // matched every writer they read; the run starts when all have, and each
+  // vehicle's SensorReading writer has matched its vehicle and the observers.
   std::size_t expected_observers = 0;
   double snapshot_period_s = 0.0;  // PlumeSnapshot every this many simulated seconds; 0 = none
   bool publish_clock = false;  // simulated time on "clock" every period
@@ -137,6 +137,7 @@ class WorldService final : public components::Component {
     std::vector<Eigen::Vector2d> track_m;   // the period's planned positions, reused
     std::vector<StepSample> samples;        // what the period measured there, reused
     plume_msgs::msg::SensorReading reading;  // reused every period
+    components::Publisher<plume_msgs::msg::SensorReading>* reading_out = nullptr;  // in readings_out_
   };
 
   void on_announce(const plume_msgs::msg::VehicleAnnounce& a, const components::SampleOrigin& origin);
@@ -152,6 +153,8 @@ class WorldService final : public components::Component {
   void spin_up();
   void start_mission(Clock::time_point now);
   void advance_period();
+  components::Publisher<plume_msgs::msg::SensorReading>& reading_writer(const std::string& id);
+  bool readings_matched() const;
   void publish_reading(const std::string& id);
   void publish_round(Clock::time_point now);
   void publish_status(const std::string& reason);
@@ -188,9 +191,12 @@ class WorldService final : public components::Component {
   Clock::time_point next_waiting_status_{};  // while waiting, RunStatus names the missing once a second
   double mission_wall_s_ = 0.0;
 
+  components::Bus& bus_;
   components::Publisher<plume_msgs::msg::RunInfo> info_out_;
   components::Publisher<plume_msgs::msg::VehicleAssignment> assignment_out_;
-  components::Publisher<plume_msgs::msg::SensorReading> reading_out_;
+  // One writer per vehicle, advertised for its id (Bus::advertise_to_key):
+  // over DDS each vehicle is sent its own readings only.
+  std::map<std::string, components::Publisher<plume_msgs::msg::SensorReading>> readings_out_;
   components::Publisher<plume_msgs::msg::RunStatus> status_out_;
   components::Publisher<plume_msgs::msg::PlumeSnapshot> snapshot_out_;
   components::Publisher<rosgraph_msgs::msg::Clock> clock_out_;
