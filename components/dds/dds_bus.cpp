@@ -309,6 +309,10 @@ std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic
   }
   fdds::Publisher* publisher = impl_->publisher;
   if (!key.empty()) {
+    // One instance, one sample in flight (lock-step): the profile's 100
+    // preallocated payloads of the type's largest size (about 100 kB for a
+    // SensorReading) would cost the world 10 MB, zeroed, per vehicle.
+    writer_qos.resource_limits().allocated_samples = 1;
     fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
     publisher_qos.partition().push_back(options_.security.enabled() ? options_.security.identity.c_str() : "");
     publisher_qos.partition().push_back(dds::key_partition(key).c_str());

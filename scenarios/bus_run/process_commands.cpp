@@ -164,7 +164,11 @@ int world_command(const CommonArgs& a, std::size_t observers, double answer_time
                    wc.run_id.c_str(), a.startup_timeout_s, a.domain, never_came(s, world).c_str());
       return kExitPeerGone;
     }
-    bus.spin_once(std::chrono::microseconds(2000));
+    // Answers end the wait at once and the next round runs on the receive
+    // thread; the timeout only paces re-sends (50 ms), drops and the start-up
+    // checks. With 2 ms it woke the world 500 times a second for nothing —
+    // one wake-up in every two or three rounds of a 3-vehicle run at 300x.
+    bus.spin_once(std::chrono::microseconds(10000));
   }
   linger(bus);
   for (const auto& id : world.lost_vehicles()) std::fprintf(stderr, "plume world: vehicle %s lost\n", id.c_str());
