@@ -341,10 +341,18 @@ std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic
     state->subscriber = impl_->participant->create_subscriber(subscriber_qos);
     if (!state->subscriber) throw std::runtime_error("cannot create the DDS subscriber of " + t.get_name() + " for " + key);
   }
+  const char* profile = profile_for(qos, options_.ros2_naming);
+  fdds::DataReaderQos reader_qos;
+  if (state->subscriber->get_datareader_qos_from_profile(profile, reader_qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(std::string("no Fast DDS data reader profile ") + profile);
+  }
+  // A key's reader hears one writer's lock-step samples: one preallocated
+  // payload, as for the key's writer (make_writer), instead of 100.
+  if (!key.empty()) reader_qos.resource_limits().allocated_samples = 1;
   const bool on_transport = impl_->delivery == DdsDelivery::kTransportThread;
   state->listener.impl = impl_.get();
-  state->reader = state->subscriber->create_datareader_with_profile(
-      &t, profile_for(qos, options_.ros2_naming), on_transport ? &state->listener : nullptr,
+  state->reader = state->subscriber->create_datareader(
+      &t, reader_qos, on_transport ? &state->listener : nullptr,
       on_transport ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
   if (!state->reader) {
     if (state->subscriber != impl_->subscriber) impl_->participant->delete_subscriber(state->subscriber);
