@@ -11,6 +11,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPerM3ToPerCm3 = 1e-6;
 
+// R^2 = r0^2 + gamma (t - birth) for filaments [0, n) (Farrell et al. 2002's
+// linear growth of a filament's squared radius). Cloned for AVX-512 and AVX2
+// like the flow grid's rows: no clone fuses (-ffp-contract=off), so all round alike.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void grow_radii(const double* __restrict birth,
+                                                                 double* __restrict r_sq, std::size_t n,
+                                                                 double r0_sq, double gamma, double t_s) {
+  for (std::size_t k = 0; k < n; ++k) r_sq[k] = r0_sq + gamma * (t_s - birth[k]);
+}
+
 }  // namespace
 
 Filaments::Filaments(const FilamentParams& params, const Area& area, const Eigen::Vector2d& source_m,
@@ -76,13 +85,13 @@ void Filaments::step(const FlowField& flow, double t_s, double dt_s) {
   double* __restrict zs = depth_.data();
   double* __restrict r_sq = r_sq_.data();
   double* __restrict birth = birth_.data();
-  for (std::size_t k = 0; k < first_left; ++k) r_sq[k] = r0_sq + gamma * (t_end - birth[k]);
+  grow_radii(birth, r_sq, first_left, r0_sq, gamma, t_end);
   // Iteration m takes the draws noise[m], noise[n + m], noise[2 n + m]
   // (n = the live filaments at the step's start): up to the first removal m
   // is the filament's index, as in advect_all.
-  const double* __restrict dw_x = noise_.data();
-  const double* __restrict dw_y = dw_x + count_;
-  const double* __restrict dw_z = dw_y + count_;
+  const float* __restrict dw_x = noise_.data();
+  const float* __restrict dw_y = dw_x + count_;
+  const float* __restrict dw_z = dw_y + count_;
   std::size_t n = count_;
   std::size_t i = first_left;
   for (std::size_t m = first_left; i < n; ++m) {
