@@ -93,8 +93,8 @@ DataReaderQos reader_qos(bool latched) {
 }
 
 struct Strategy {
-  double x_m, y_m, heading_rad = 0.0;
-  double home_x_m, home_y_m;
+  double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;  // from the VehicleAssignment before the first period
+  double home_x_m = 0.0, home_y_m = 0.0;
   double last_hit_t_s = -1e9;
   int hits = 0;
   bool declared = false;
