@@ -12,9 +12,11 @@
 // 2: from 4e1b647 (four generator lanes, 256-layer ziggurat).
 // 3: the filaments' noise by the Box-Muller transform in single precision,
 //    each coordinate's draws in a block of their own.
+// 4: swarm avoidance with encounter memory (vehicles/encounter_memory.h):
+//    a pass side kept per encounter, threats weighted by their depth.
 
 namespace plume::scenarios {
 
-inline constexpr int kResultsRevision = 3;
+inline constexpr int kResultsRevision = 4;
 
 }  // namespace plume::scenarios

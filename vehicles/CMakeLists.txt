@@ -11,6 +11,7 @@ add_library(plume_vehicles_core STATIC
   find_plume.cpp
   maintain_plume.cpp
   reacquire_plume.cpp
+  encounter_memory.cpp
   avoidance.cpp
   vehicle_agent.cpp
 )

@@ -11,15 +11,24 @@
 // neighbour) and w = v_q − v_p (its velocity relative to ours), the closest
 // approach at current velocities is
 //   t* = −d·w / |w|²,   c = d + w t*   (c ⟂ w: the side it passes on)
-// A neighbour is a threat when it is closing (d·w < 0) and |c| < pass_distance_m;
-// the vehicle then heads to the other side, e = −c/|c| (it widens the pass). If
-// both vehicles of a pair estimate from the same two poses, d and w of one are
-// exactly minus those of the other, c too, so both widen the same pass and
-// never turn into each other (mirror-image pairs that turn "away" from each
-// other's bearing do). Exactly head-on (c = 0) both turn to starboard (e = the
-// right normal of the heading) and pass port to port, as vessels do. Closer
-// than min_separation_m: e = −d/|d|. Several threats: the directions weighted
-// by (engage_distance_m − |d|) are summed; θ = atan2(e), v = speed_mps.
+// A neighbour is a threat when it is closing (d·w < 0) and |c| < pass_distance_m.
+// When it becomes one, the encounter's side s = sign(d × w) — the sense the
+// line of sight turns in, the same for both vehicles of a pair, since their
+// d and w are exact opposites — goes into the encounter memory
+// (encounter_memory.h) and is kept until the neighbour stops closing or
+// leaves engage_distance_m. While c lies on that side the vehicle widens the
+// pass, e = −c/|c|, as long as |c| < pass_distance_m; when the prediction
+// swaps sides (c a few centimetres in a near head-on close, or a neighbour
+// whose turn sweeps its predicted pass across) it holds the agreed side:
+// e = −s·perp(d/|d|) (across the line of sight, turning it on in sense s),
+// tilted away from the neighbour by β = 90° · (engage − |d|) / (engage − min),
+// which turns with the bearing, not with the vehicles' velocities. Exactly
+// head-on (d × w = 0) both take the sense of a starboard turn, which is one
+// sense for both. Closer than min_separation_m: e = −d/|d|. Several threats:
+// the directions are summed weighted by (engage_distance_m − |d|), those that
+// widen a pass also by its depth max(0.05, 1 − |c|/pass_distance_m), so a
+// grazing pass does not cancel the escape from a head-on one;
+// θ = atan2(e), v = speed_mps.
 // The margins exist because the vehicle cannot turn on the spot (6 m turning
 // radius): two vehicles closing head-on at 2 m/s each need about 12 m between
 // them to turn apart (vehicles/README.md, "Avoidance").
@@ -27,6 +36,7 @@
 #include <limits>
 #include <optional>
 
+#include "vehicles/encounter_memory.h"
 #include "vehicles/types.h"
 
 namespace plume::vehicles {
@@ -60,6 +70,9 @@ struct NeighbourTrack {
   Eigen::Vector2d p_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d relative_velocity_mps = Eigen::Vector2d::Zero();
   bool has_velocity = false;
+  // Index of this neighbour in the previous period's list (the match of the
+  // velocity estimate), −1 when there is none: its encounter memory.
+  int match = -1;
 };
 
 class Avoidance {
@@ -70,12 +83,18 @@ class Avoidance {
   // avoidance is disabled). p_m is the vehicle's position at the neighbours'
   // time, heading_rad its heading now; upflow_rad the up-flow direction it
   // measures (NaN before its first sample: no right of way).
+  // Call once per control period: it moves the encounter memory on.
   std::optional<Command> step(const Eigen::Vector2d& p_m, double heading_rad,
                               const NeighbourTrack* neighbours, int count,
-                              double upflow_rad = std::numeric_limits<double>::quiet_NaN()) const;
+                              double upflow_rad = std::numeric_limits<double>::quiet_NaN());
+  // A period in which step() is not called (no neighbours, or mode Done):
+  // every encounter ends.
+  void forget() { memory_.clear(); }
+  const EncounterMemory& memory() const { return memory_; }
 
  private:
   AvoidanceParams params_;
+  EncounterMemory memory_;
 };
 
 }  // namespace plume::vehicles

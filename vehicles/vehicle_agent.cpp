@@ -181,6 +181,7 @@ void VehicleAgent::avoid_neighbours() {
       NeighbourTrack& t = tracks_[i];
       t.p_m = neighbours_m_[i];
       t.has_velocity = false;
+      t.match = -1;
       if (!own_velocity) continue;
       int nearest = -1;
       double nearest_m = gate_m;
@@ -194,12 +195,15 @@ void VehicleAgent::avoid_neighbours() {
       if (nearest < 0) continue;
       t.relative_velocity_mps = (t.p_m - previous_neighbours_m_[nearest]) / period_s - (p - previous_last_p_m_) / period_s;
       t.has_velocity = true;
+      t.match = nearest;
     }
     const double upflow = have_flow_ ? upflow_rad() : std::numeric_limits<double>::quiet_NaN();
     if (const auto c = avoidance_.step(p, state_.psi_rad, tracks_.data(), neighbour_count_, upflow)) {
       command_ = *c;
       avoiding_ = true;
     }
+  } else {
+    avoidance_.forget();
   }
   // The neighbours count for this period only.
   std::copy_n(neighbours_m_.begin(), neighbour_count_, previous_neighbours_m_.begin());

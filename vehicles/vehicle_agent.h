@@ -29,7 +29,7 @@ namespace plume::vehicles {
 class VehicleAgent {
  public:
   static constexpr int kMaxStepsPerPeriod = 1000;
-  static constexpr int kMaxNeighbours = 32;
+  static constexpr int kMaxNeighbours = EncounterMemory::kCapacity;
 
   // Starts at home, at rest (u = v = r = 0), heading toward the centre of the
   // area (east if home is the centre), in Find-Plume. SIZ_T and SIZ_F are

@@ -48,7 +48,7 @@ TEST(ResultsRevision, PinnedRunsAreTheOnesThisRevisionMakes) {
   const std::string bump = "these runs changed: bump kResultsRevision (now " + std::to_string(kResultsRevision) +
                            ") in scenarios/results_revision.h, say why there, and re-pin";
   EXPECT_EQ(lines_digest("paper_table1.json", 400.0, 2), "c171efa05ead1a84") << bump;
-  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1), "f7e0db504cdaca90") << bump;
+  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1), "322bcb2441d7cb81") << bump;
 }
 
 TEST(ResultsRevision, IsPartOfTheScenarioDigest) {

@@ -14,14 +14,15 @@ using nlohmann::json;
 
 // The digests runs.jsonl carried for these files before the swarm settings
 // existed (`plume run FILE --runs 1` with the build of main at 0698937),
-// re-taken when the results revision became part of the digest (revision 3):
+// re-taken when the results revision became part of the digest (revision 3)
+// and at each bump since (now revision 4):
 // the swarm settings, unset, still add nothing to the canonical scenario.
 TEST(SwarmSettings, ShippedScenariosKeepTheirDigest) {
   const std::pair<const char*, const char*> files[] = {
-      {"scenarios/best_accuracy.json", "8a00410cb0d94a6b"},
-      {"scenarios/paper_table1.json", "61ea9d1dd5896304"},
-      {"scenarios/smoke.json", "fdc2335d816e5a61"},
-      {"scenarios/swarm3.json", "161b65ae6fe0d605"},
+      {"scenarios/best_accuracy.json", "405f4f1fda9f4fae"},
+      {"scenarios/paper_table1.json", "69efa70f2adcbee1"},
+      {"scenarios/smoke.json", "34f996f29ea77f38"},
+      {"scenarios/swarm3.json", "c243d60589f26fd2"},
   };
   for (const auto& [file, digest] : files) {
     const Scenario s = load_scenario_file(testing::source_dir() / file);

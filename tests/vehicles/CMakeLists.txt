@@ -11,6 +11,7 @@ add_executable(vehicles_tests
   allocation_test.cpp
   vehicle_config_test.cpp
   avoidance_test.cpp
+  encounter_test.cpp
   cooperation_test.cpp
 )
 target_link_libraries(vehicles_tests PRIVATE plume_vehicles_config GTest::gtest_main plume_warnings)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/vehicles/agent_driver.h"
+#include "tests/vehicles/swarm_driver.h"
 #include "tests/vehicles/synthetic_plume.h"
 #include "vehicles/angles.h"
 #include "vehicles/avoidance.h"
@@ -22,15 +23,15 @@ namespace {
 
 using testing::kDt;
 using testing::kStepsPerPeriod;
-
-// A deque: agents are not copyable, and a deque never relocates them.
-using Swarm = std::deque<VehicleAgent>;
+using testing::Swarm;
+using testing::fly_swarm;
+using testing::SwarmTrace;
 
 NeighbourTrack track(Eigen::Vector2d p_m, Eigen::Vector2d w_mps) { return NeighbourTrack{p_m, w_mps, true}; }
 NeighbourTrack parked(Eigen::Vector2d p_m) { return NeighbourTrack{p_m, Eigen::Vector2d::Zero(), false}; }
 
 TEST(Avoidance, StaysQuietWithoutAThreat) {
-  const Avoidance a(AvoidanceParams{});  // min 5 m, pass 10 m, engage 20 m
+  Avoidance a(AvoidanceParams{});  // min 5 m, pass 10 m, engage 20 m
   const Eigen::Vector2d o = Eigen::Vector2d::Zero();
   const NeighbourTrack quiet[] = {
       track({20.0, 0.0}, {-4.0, 0.0}),   // head-on, but at the engage distance (not inside)
@@ -62,7 +63,7 @@ TEST(Avoidance, AHorizonIgnoresAClosestApproachFartherAhead) {
 TEST(Avoidance, RightOfWayUpFlowOnlyTheDownFlowVehicleGivesWay) {
   AvoidanceParams p;
   p.yield_to_upflow = true;
-  const Avoidance a(p);
+  Avoidance a(p);
   const double upflow = kPi;  // flow +x: up-flow is -x
   // We are up-flow (at 0); the neighbour 12 m down-flow closes on us.
   const NeighbourTrack behind = track({12.0, 1.0}, {-3.0, 0.0});
@@ -81,7 +82,7 @@ TEST(Avoidance, RightOfWayUpFlowOnlyTheDownFlowVehicleGivesWay) {
 }
 
 TEST(Avoidance, InsideTheMinimumSeparationHeadsStraightAway) {
-  const Avoidance a(AvoidanceParams{});
+  Avoidance a(AvoidanceParams{});
   const NeighbourTrack q = parked({3.0, 4.0});
   const NeighbourTrack inside = parked({2.9, 3.9});
   EXPECT_FALSE(a.step(Eigen::Vector2d::Zero(), 0.0, &q, 1));  // exactly 5 m: not inside
@@ -92,7 +93,7 @@ TEST(Avoidance, InsideTheMinimumSeparationHeadsStraightAway) {
 }
 
 TEST(Avoidance, WidensThePassOnTheSideTheNeighbourPasses) {
-  const Avoidance a(AvoidanceParams{});
+  Avoidance a(AvoidanceParams{});
   // Closing along −x, passing 2 m to the left (c = (0, 2)): go right, e = (0, −1).
   const NeighbourTrack left = track({15.0, 2.0}, {-4.0, 0.0});
   EXPECT_NEAR(a.step(Eigen::Vector2d::Zero(), 0.0, &left, 1)->heading_rad, -0.5 * kPi, 1e-12);
@@ -102,17 +103,19 @@ TEST(Avoidance, WidensThePassOnTheSideTheNeighbourPasses) {
 }
 
 TEST(Avoidance, ExactlyHeadOnBothTurnToStarboard) {
-  const Avoidance a(AvoidanceParams{});
+  // c = 0: each turns across the line of sight to starboard, tilted away by
+  // β = 90° · (20 − 15) / (20 − 5) = 30°: exactly opposite escapes.
+  Avoidance a(AvoidanceParams{}), b(AvoidanceParams{});
   const NeighbourTrack b_seen_by_a = track({15.0, 0.0}, {-4.0, 0.0});
   const NeighbourTrack a_seen_by_b = track({-15.0, 0.0}, {4.0, 0.0});
-  EXPECT_NEAR(a.step(Eigen::Vector2d::Zero(), 0.0, &b_seen_by_a, 1)->heading_rad, -0.5 * kPi, 1e-12);
-  EXPECT_NEAR(a.step(Eigen::Vector2d::Zero(), kPi, &a_seen_by_b, 1)->heading_rad, 0.5 * kPi, 1e-12);
+  EXPECT_NEAR(a.step(Eigen::Vector2d::Zero(), 0.0, &b_seen_by_a, 1)->heading_rad, deg_to_rad(-120.0), 1e-12);
+  EXPECT_NEAR(b.step(Eigen::Vector2d::Zero(), kPi, &a_seen_by_b, 1)->heading_rad, deg_to_rad(60.0), 1e-12);
 }
 
 TEST(Avoidance, APairWithOppositeEstimatesTurnsApart) {
   // A mirror-image pair (both drifting north while closing): each widens the
   // same pass, so their escapes are exact opposites.
-  const Avoidance a(AvoidanceParams{});
+  Avoidance a(AvoidanceParams{});
   const Eigen::Vector2d pa(0.0, 0.0), pb(14.0, 3.0), w(-3.9, -0.7);
   const NeighbourTrack b_seen_by_a = track(pb - pa, w), a_seen_by_b = track(pa - pb, -w);
   const double ha = a.step(Eigen::Vector2d::Zero(), deg_to_rad(10.0), &b_seen_by_a, 1)->heading_rad;
@@ -121,7 +124,7 @@ TEST(Avoidance, APairWithOppositeEstimatesTurnsApart) {
 }
 
 TEST(Avoidance, TheCloserThreatWeighsMore) {
-  const Avoidance a(AvoidanceParams{});  // weights engage − d: 17 and 15.1
+  Avoidance a(AvoidanceParams{});  // weights engage − d: 17 and 15.1
   const NeighbourTrack q[] = {parked({3.0, 0.0}), parked({0.0, -4.9})};
   EXPECT_NEAR(a.step(Eigen::Vector2d::Zero(), 0.0, q, 2)->heading_rad,
               std::atan2(15.1, -17.0), 1e-12);
@@ -142,58 +145,6 @@ TEST(VehicleAgent, NeighbourCountsAboveTheMaximumAreTruncated) {
   EXPECT_TRUE(a.avoiding());
   testing::run_period(a, [](const Pose& p) { return testing::quiet_sample(p); });
   EXPECT_FALSE(a.avoiding());  // neighbours count for one period only
-}
-
-// A swarm in lock-step. Each agent samples its own world; before every period
-// each active agent gets the others that were active in the previous period,
-// at their last pose of it, in index (= id) order.
-struct SwarmTrace {
-  double min_separation_m = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<Pose>> poses;  // per agent, every world step
-  int avoiding_periods = 0;
-};
-
-template <class SampleFn>
-SwarmTrace fly_swarm(Swarm& agents, SampleFn world, int periods,
-                     bool feed_neighbours = true) {
-  const std::size_t n = agents.size();
-  SwarmTrace out;
-  out.poses.resize(n);
-  std::vector<std::array<Pose, kStepsPerPeriod>> plan(n);
-  std::vector<bool> was_active(n, false), active(n, false);
-  std::vector<Eigen::Vector2d> last(n), neighbours;
-  for (int k = 0; k < periods; ++k) {
-    for (std::size_t i = 0; i < n; ++i) last[i] = plan[i][kStepsPerPeriod - 1].p_m;
-    for (std::size_t i = 0; i < n; ++i) {
-      active[i] = !agents[i].mission_complete();
-      if (!active[i]) continue;
-      neighbours.clear();
-      for (std::size_t o = 0; o < n; ++o) {
-        if (o != i && was_active[o]) neighbours.push_back(last[o]);
-      }
-      if (feed_neighbours) agents[i].set_neighbours(neighbours.data(), static_cast<int>(neighbours.size()));
-      agents[i].plan_period(kStepsPerPeriod, kDt, plan[i].data());
-      out.avoiding_periods += agents[i].avoiding() ? 1 : 0;
-    }
-    for (int j = 0; j < kStepsPerPeriod; ++j) {
-      for (std::size_t a = 0; a < n; ++a) {
-        if (!active[a]) continue;
-        out.poses[a].push_back(plan[a][j]);
-        for (std::size_t b = a + 1; b < n; ++b) {
-          if (active[b]) out.min_separation_m = std::min(out.min_separation_m, (plan[a][j].p_m - plan[b][j].p_m).norm());
-        }
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!active[i]) continue;
-      std::array<Sample, kStepsPerPeriod> s;
-      for (int j = 0; j < kStepsPerPeriod; ++j) s[j] = world(i, plan[i][j]);
-      agents[i].absorb(s.data(), kStepsPerPeriod);
-      agents[i].clear_events();
-    }
-    was_active = active;
-  }
-  return out;
 }
 
 // Cross-flow sweep legs (90 deg from up-flow): each agent flies straight across
