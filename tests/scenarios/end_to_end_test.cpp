@@ -116,14 +116,14 @@ TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDe
   EXPECT_GT(own_declarations_after, 0);  // the vehicles' own SIZ_T / SIZ_F go on declaring
 }
 
-// The two field encounters the one-period avoidance law lost on
-// swarm3_coop_own.json (master seed 3, results revision 3: run 75 at 3.53 m,
-// run 118 at 0.07 m — vehicles on cloverleaf legs closing nearly head-on,
-// README "Swarm"), replayed: with the encounter memory both keep the
-// minimum separation.
+// The three field encounters the one-period avoidance law lost on runs
+// 0–299 of swarm3_coop_own.json (master seed 3, results revision 3: runs 37,
+// 75 and 118 at 4.04, 3.53 and 0.07 m — vehicles on cloverleaf legs closing
+// nearly head-on, README "Swarm"), replayed: with the encounter memory all
+// three keep the minimum separation.
 TEST(EndToEnd, TheEncountersTheOnePeriodAvoidanceLostKeepTheMinimumSeparation) {
   const Scenario s = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop_own.json");
-  for (const std::uint32_t run : {75u, 118u}) {
+  for (const std::uint32_t run : {37u, 75u, 118u}) {
     const RunResult r = run_single(s, run, run_seed_for(s, run), {});
     double closest_m = std::numeric_limits<double>::infinity();
     for (const VehicleRunResult& v : r.vehicles) {
