@@ -11,6 +11,7 @@ add_executable(vehicles_tests
   allocation_test.cpp
   vehicle_config_test.cpp
   avoidance_test.cpp
+  encounter_test.cpp
   cooperation_test.cpp
   swarm_siz_f_mean_flow_test.cpp
 )
