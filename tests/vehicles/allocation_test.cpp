@@ -30,10 +30,11 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace plume::vehicles {
 namespace {
 
-TEST(VehicleAgentAllocation, PlanAndAbsorbAllocateNothingThroughAWholeMission) {
-  MissionContext m;
-  m.home_m = Eigen::Vector2d(80, -30);
-  VehicleAgent a(AgentParams{}, m);
+// Flies the agent through its whole mission over a synthetic plume (10
+// steps a period), counting allocations inside before_period(period),
+// plan_period and absorb only. Returns the periods flown.
+template <class BeforePeriod>
+long fly_whole_mission(VehicleAgent& a, BeforePeriod before_period) {
   testing::SyntheticPlume plume;
   plume.detect_probability = 0.3;
   std::array<Pose, 10> poses;
@@ -42,6 +43,7 @@ TEST(VehicleAgentAllocation, PlanAndAbsorbAllocateNothingThroughAWholeMission) {
   g_allocations = 0;
   while (!a.mission_complete()) {
     g_counting = true;
+    before_period(periods);
     a.plan_period(10, 0.01, poses.data());
     g_counting = false;
     for (int j = 0; j < 10; ++j) samples[j] = plume.sample(poses[j]);
@@ -51,6 +53,14 @@ TEST(VehicleAgentAllocation, PlanAndAbsorbAllocateNothingThroughAWholeMission) {
     a.clear_events();
     ++periods;
   }
+  return periods;
+}
+
+TEST(VehicleAgentAllocation, PlanAndAbsorbAllocateNothingThroughAWholeMission) {
+  MissionContext m;
+  m.home_m = Eigen::Vector2d(80, -30);
+  VehicleAgent a(AgentParams{}, m);
+  const long periods = fly_whole_mission(a, [](long) {});
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(periods, 1000);
   EXPECT_EQ(a.declarations().size(), 2u);
@@ -67,25 +77,11 @@ TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothin
   parts.declarators.push_back(std::make_unique<SwarmSizF>(SwarmSizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizFMeanFlow>(SwarmSizFMeanFlowParams{}));
   VehicleAgent a(AgentParams{}, m, std::move(parts));
-  testing::SyntheticPlume plume;
-  plume.detect_probability = 0.3;
-  std::array<Pose, 10> poses;
-  std::array<Sample, 10> samples;
-  long periods = 0;
   std::uint32_t relayed = 0;
-  g_allocations = 0;
-  while (!a.mission_complete()) {
-    g_counting = true;
-    if (periods % 200 == 0) a.add_swarm_lcdp({a.pose().t_s, Eigen::Vector2d(21.0 + 0.1 * relayed, 0.5), 0.1, relayed++, 1, 7});
-    a.plan_period(10, 0.01, poses.data());
-    g_counting = false;
-    for (int j = 0; j < 10; ++j) samples[j] = plume.sample(poses[j]);
-    g_counting = true;
-    a.absorb(samples.data(), 10);
-    g_counting = false;
-    a.clear_events();
-    ++periods;
-  }
+  const long periods = fly_whole_mission(a, [&](long period) {
+    if (period % 200 == 0) a.add_swarm_lcdp({a.pose().t_s, Eigen::Vector2d(21.0 + 0.1 * relayed, 0.5), 0.1, relayed++, 1, 7});
+  });
+  EXPECT_GT(periods, 1000);
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(relayed, 5u);
   int cooperative = 0;
