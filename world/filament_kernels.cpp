@@ -180,8 +180,10 @@ __attribute__((target("avx512f,avx512dq"))) inline __m512d widen8(const float* p
 
 // GCC 12's AVX-512 conversion intrinsics start from an undefined register,
 // which -Wmaybe-uninitialized takes for a read of one.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // advect_avx2's operations on 8 filaments a group (processors whose vector
 // units are 512 bits wide run it at twice the filaments a cycle); the rest
 // 4 and then 1 at a time.
@@ -231,7 +233,9 @@ __attribute__((target("avx2,avx512f,avx512dq"))) bool advect_avx512(const Kernel
                         _mm512_cmp_pd_mask(hi_y, _mm512_set1_pd(k.y_max), _CMP_GT_OQ);
   return advect_avx2<kDraws>(k, i, n) || left != 0;
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 // The scalar kernel sum: Filaments::concentration's loop.
 inline double kernel_term(double d_sq, double r_sq) { return std::exp(-0.5 * d_sq / r_sq) / (r_sq * std::sqrt(r_sq)); }
