@@ -12,7 +12,7 @@
 // information). Capacity is reserved up front: no allocation in steady state.
 // The queue also sums the unit vectors of its LCDPs' flow directions (each
 // measured at that LCDP's last detection), so the mean flow over the LCDPs
-// is O(1) (the cooperative declarator's up-flow, swarm_mean_flow_siz_f.h).
+// is O(1) (the cooperative declarator's up-flow, swarm_siz_f_mean_flow.h).
 #include <cstddef>
 #include <vector>
 

@@ -86,7 +86,9 @@ struct WorldServiceConfig {
 //   out  plume/vehicle_assignment VehicleAssignment latched  once per scenario vehicle (keyed by id), at construction
 //   out  plume/sensor_reading    SensorReading    reliable  per live vehicle and period: the samples
 //                                                            of period k-1, neighbours, the others' LCDPs and
-//                                                            declarations of round k-1; re-sent to the silent
+//                                                            declarations of round k-1; re-sent to the silent;
+//                                                            one writer per vehicle, in partitions "" and
+//                                                            plume/key/<id> (Bus::advertise_to_key)
 //   out  plume/run_status        RunStatus        latched   each phase (PHASE_*), lost vehicles, the end
 //   out  plume/plume_snapshot    PlumeSnapshot    reliable  every snapshot_period_s of simulated time
 //   out  clock                   Clock            reliable  simulated time every period, if publish_clock
