@@ -135,7 +135,7 @@ std::vector<Encounter> encounters() {
   }
   // One turning, one on a straight track into its circle, timed to meet it
   // (B starts x0 m east, heading west).
-  for (const Eigen::Vector2d b : {Eigen::Vector2d(20.0, 0.0), Eigen::Vector2d(26.0, -5.5), Eigen::Vector2d(49.0, -5.5)}) {
+  for (const Eigen::Vector2d& b : {Eigen::Vector2d(20.0, 0.0), Eigen::Vector2d(26.0, -5.5), Eigen::Vector2d(49.0, -5.5)}) {
     e.push_back({"turning meets straight, from (" + std::to_string(b.x()) + ", " + std::to_string(b.y()) + ")",
                  {on_circle({0.0, 0.0}, 0.0, 1), Leg{b, kPi, straight_on}}});
   }
