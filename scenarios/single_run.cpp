@@ -93,6 +93,7 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
     mission.home_m = spec.home_m;
     mission.t_start_s = t_start_s;
     mission.t_max_s = scenario.mission.t_max_s;
+    mission.vehicle_key = vehicles::vehicle_key(spec.id);
     mission.area_m = Eigen::AlignedBox2d(Eigen::Vector2d(area.x_min_m, area.y_min_m),
                                          Eigen::Vector2d(area.x_max_m, area.y_max_m));
     slots.push_back(std::make_unique<Slot>(spec, mission, scenario.instruments, run_seed, scoring, n_steps));

@@ -23,7 +23,9 @@ void erase_unset_settings(json& vehicle) {
   if (vehicle.contains("cooperation")) {
     static const json defaults = vehicles::CooperationParams{};
     json& c = vehicle["cooperation"];
-    for (const char* key : {"declaration_ends_search", "cloverleaf_away_from_neighbours"}) erase_if_default(c, defaults, key);
+    for (const char* key : {"declaration_ends_search", "cloverleaf_away_from_neighbours", "cloverleaf_turns",
+                             "turns_after_cooperative_declaration", "turn_zone_m", "turn_station_m",
+                             "turn_claim_age_s", "turn_wait_max_s"}) erase_if_default(c, defaults, key);
     if (c.empty()) vehicle.erase("cooperation");
   }
 }

@@ -14,6 +14,7 @@ add_library(plume_vehicles_core STATIC
   reacquire_plume.cpp
   encounter_memory.cpp
   avoidance.cpp
+  cloverleaf_turns.cpp
   vehicle_agent.cpp
 )
 target_link_libraries(plume_vehicles_core

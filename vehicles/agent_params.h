@@ -3,6 +3,7 @@
 // Defaults, units and sources: vehicles/README.md; bounds:
 // scenarios/scenario.schema.json, which validate() follows.
 #include <Eigen/Geometry>
+#include <cstdint>
 
 #include "vehicles/autopilot.h"
 #include "vehicles/avoidance.h"
@@ -43,6 +44,9 @@ struct MissionContext {
   double t_start_s = 0.0;
   double t_max_s = 1000.0;  // the mission ends at t_start_s + t_max_s (paper: 1000 s)
   Eigen::AlignedBox2d area_m{Eigen::Vector2d(0.0, -50.0), Eigen::Vector2d(100.0, 50.0)};
+  // vehicle_key(id) (vehicle_key.h), the key its LCDPs carry to the others:
+  // its rank when vehicles take turns (cooperation.cloverleaf_turns).
+  std::uint32_t vehicle_key = 0;
 };
 
 // Throws std::invalid_argument naming the first parameter out of its bounds

@@ -38,7 +38,8 @@ VehicleAgent::VehicleAgent(const AgentParams& params, const MissionContext& miss
       maintain_plume_(params.maintain_plume),
       reacquire_plume_(std::move(parts.reacquire_plume)),
       return_home_(params.return_home),
-      avoidance_(params.avoidance) {
+      avoidance_(params.avoidance),
+      turns_(params.cooperation, mission.vehicle_key) {
   if (!find_plume_) find_plume_ = std::make_unique<ZigZagFindPlume>(params_.find_plume);
   if (!reacquire_plume_) {
     auto cloverleaf = std::make_unique<CloverleafReacquire>(params_.reacquire_plume);
@@ -90,6 +91,7 @@ void VehicleAgent::set_mode(Mode to) {
     std::abort();
   }
   mode_ = to;
+  if (to != Mode::kReacquirePlume) waiting_turn_ = false;
 }
 
 double VehicleAgent::upflow_rad() const {
@@ -114,6 +116,7 @@ Command VehicleAgent::decide() {
     case Mode::kMaintainPlume:
       return maintain_plume_.step(upflow_rad(), activity_, cross_sign_);
     case Mode::kReacquirePlume:
+      if (const auto wait = wait_turn(p)) return *wait;
       return reacquire_plume_->step(p);
     case Mode::kReturnHome:
       return return_home_.step(p, mission_.home_m);
@@ -130,6 +133,11 @@ void VehicleAgent::set_neighbours(const Eigen::Vector2d* positions_m, int count)
 }
 
 void VehicleAgent::add_swarm_lcdp(const Lcdp& lcdp) {
+  if (params_.cooperation.cloverleaf_turns) turns_.observe(lcdp);
+  push_swarm_lcdp(lcdp);
+}
+
+void VehicleAgent::push_swarm_lcdp(const Lcdp& lcdp) {
   if (!reads_swarm_ || swarm_queue_.full()) return;
   Lcdp l = lcdp;
   l.index = static_cast<std::uint32_t>(swarm_queue_.size());
@@ -137,10 +145,38 @@ void VehicleAgent::add_swarm_lcdp(const Lcdp& lcdp) {
 }
 
 void VehicleAgent::add_swarm_declaration(std::string_view declarator) {
-  if (!params_.cooperation.declaration_ends_search) return;
   for (const DeclaratorSlot& slot : declarators_) {
-    if (slot.declarator->reads_swarm_lcdps() && slot.declarator->name() == declarator) search_ended_by_swarm_ = true;
+    if (!slot.declarator->reads_swarm_lcdps() || slot.declarator->name() != declarator) continue;
+    cooperative_declaration_seen_ = true;
+    if (params_.cooperation.declaration_ends_search) search_ended_by_swarm_ = true;
   }
+}
+
+bool VehicleAgent::turns_apply() const {
+  const CooperationParams& c = params_.cooperation;
+  return c.cloverleaf_turns && (!c.turns_after_cooperative_declaration || cooperative_declaration_seen_);
+}
+
+// Reacquire-Plume's turn (cloverleaf_turns.h): while a neighbour ranked
+// before this vehicle claims the place of its LCDP, circle the station; when
+// the last claim lapses, fly the cloverleaf from the start around the most
+// recent of its LCDP and the claims it waited on.
+std::optional<Command> VehicleAgent::wait_turn(const Eigen::Vector2d& p) {
+  if (!turns_apply()) return std::nullopt;
+  const CloverleafTurns::Claims claims = turns_.claims_on(cloverleaf_lcdp_, t_s_, neighbours_m_.data(), neighbour_count_);
+  if (claims.count > 0 && waited_s_ < params_.cooperation.turn_wait_max_s) {
+    waited_s_ += period_steps_ * period_dt_s_;
+    if (!waiting_turn_ || claims.latest.t_s > claim_waited_on_.t_s) claim_waited_on_ = claims.latest;
+    waiting_turn_ = true;
+    const Eigen::Vector2d station = turns_.station_m(cloverleaf_lcdp_, p, claims.count, mission_.area_m);
+    return CloverleafTurns::circle(p, station, params_.reacquire_plume.speed_mps);
+  }
+  if (waiting_turn_) {
+    waiting_turn_ = false;
+    if (claim_waited_on_.t_s > cloverleaf_lcdp_.t_s) cloverleaf_lcdp_ = claim_waited_on_;
+    reacquire_plume_->start(cloverleaf_lcdp_, p, cloverleaf_side_);
+  }
+  return std::nullopt;
 }
 
 void VehicleAgent::plan_period(int n_steps, double dt_s, Pose* poses_out) {
@@ -226,6 +262,7 @@ void VehicleAgent::absorb(const Sample* samples, int n) {
       flow_mps_ += alpha * (s.flow_measured_mps - flow_mps_);
     }
     if (!s.detected || !is_tracing(mode_)) continue;
+    if (waiting_turn_) continue;  // a vehicle at its station holds it: no tracing into the claimed place
     have_detection_ = true;
     last_detection_t_s_ = period_poses_[j].t_s;
     last_detection_p_m_ = period_poses_[j].p_m;
@@ -249,7 +286,7 @@ void VehicleAgent::record_lcdp() {
   const Lcdp l{last_detection_t_s_, last_detection_p_m_, last_detection_flow_rad_,
                static_cast<std::uint32_t>(queue_.size()), contact_leaf_};
   queue_.push(l);
-  add_swarm_lcdp(l);
+  push_swarm_lcdp(l);
   new_lcdps_.push_back(l);
 }
 
@@ -262,10 +299,11 @@ void VehicleAgent::after_samples() {
     } else {
       record_lcdp();  // Maintain-Plume hands over to Reacquire-Plume
       set_mode(Mode::kReacquirePlume);
-      reacquire_plume_->start(queue_.most_recent(0), cloverleaf_reference_m(p), cloverleaf_side_);
+      cloverleaf_lcdp_ = queue_.most_recent(0);
+      reacquire_plume_->start(cloverleaf_lcdp_, cloverleaf_reference_m(p), cloverleaf_side_);
     }
   }
-  if (mode_ == Mode::kReacquirePlume) {
+  if (mode_ == Mode::kReacquirePlume && !waiting_turn_) {
     reacquire_plume_->advance(p);
     if (reacquire_plume_->finished()) {
       cloverleaf_side_ = reacquire_plume_->side();
@@ -323,6 +361,7 @@ void VehicleAgent::run_declarators() {
     all_declared = all_declared && slot.declared;
     cooperative_declared = cooperative_declared || (swarm && slot.declared);
   }
+  cooperative_declaration_seen_ = cooperative_declaration_seen_ || cooperative_declared;
   // Declare-Source: every enabled declarator has declared (or, if the
   // scenario says so, a cooperative one) -> return home.
   if (all_declared || (cooperative_declared && params_.cooperation.declaration_ends_search)) {

@@ -14,11 +14,13 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "vehicles/agent_params.h"
 #include "vehicles/agent_parts.h"
+#include "vehicles/cloverleaf_turns.h"
 #include "vehicles/declarator.h"
 #include "vehicles/lcdp_queue.h"
 #include "vehicles/mode.h"
@@ -90,6 +92,9 @@ class VehicleAgent {
   MaintainActivity maintain_activity() const { return activity_; }
   // True when the last plan_period's command came from the avoidance layer.
   bool avoiding() const { return avoiding_; }
+  // True while Reacquire-Plume waits for its turn at a claimed cloverleaf
+  // (cooperation.cloverleaf_turns).
+  bool waiting_turn() const { return waiting_turn_; }
   // The built-in cloverleaf's state (a default one when the layer is replaced).
   const CloverleafState& cloverleaf() const;
   // Filtered measured flow (where the water goes), m/s; zero before the first sample.
@@ -109,8 +114,11 @@ class VehicleAgent {
   void after_samples();
   void run_declarators();
   void record_lcdp();
+  void push_swarm_lcdp(const Lcdp& lcdp);  // into the swarm queue, when a declarator reads it
   void avoid_neighbours();
   Eigen::Vector2d cloverleaf_reference_m(const Eigen::Vector2d& p) const;
+  bool turns_apply() const;
+  std::optional<Command> wait_turn(const Eigen::Vector2d& p);
 
   AgentParams params_;
   MissionContext mission_;
@@ -143,6 +151,14 @@ class VehicleAgent {
   // Reacquire-Plume
   int cloverleaf_side_ = 0;       // side m of the last cloverleaf flown, 0 before the first
   std::uint8_t contact_leaf_ = 0;  // where the current Maintain-Plume episode began (Lcdp::contact_leaf)
+  // Coordinated search: the LCDP the cloverleaf is flown around, whether it
+  // waits for its turn there, and the latest claim it waited on.
+  CloverleafTurns turns_;
+  Lcdp cloverleaf_lcdp_;
+  bool waiting_turn_ = false;
+  Lcdp claim_waited_on_;
+  bool cooperative_declaration_seen_ = false;  // this vehicle's or a neighbour's
+  double waited_s_ = 0.0;                      // time spent waiting for turns so far
   // Avoidance: neighbours for the next plan_period, those of the one before
   // (to estimate their velocities), and our own last pose of the period before
   // last (for ours, from the same kind of poses the neighbours send).

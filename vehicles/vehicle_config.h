@@ -31,7 +31,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AvoidanceParams, enabled, min_separation_m, p
                                    speed_mps, horizon_s, yield_to_upflow, stand_on_distance_m)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SizTParams, enabled, lcdp_count, epsilon_m)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SizFParams, enabled, epsilon_m, n_min)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CooperationParams, declaration_ends_search, cloverleaf_away_from_neighbours)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CooperationParams, declaration_ends_search, cloverleaf_away_from_neighbours,
+                                   cloverleaf_turns, turns_after_cooperative_declaration, turn_zone_m,
+                                   turn_station_m, turn_claim_age_s, turn_wait_max_s)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AgentParams, dynamics, autopilot, find_plume, maintain_plume, reacquire_plume,
                                    return_home, avoidance, siz_t, siz_f, cooperation, advect_by_current,
                                    flow_filter_time_constant_s)

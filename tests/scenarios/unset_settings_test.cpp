@@ -43,7 +43,11 @@ json one_vehicle(const json& extra) {
 TEST(SwarmSettings, DefaultsWrittenOutLeaveTheDigestAloneSetOnesChangeIt) {
   const Scenario plain = scenario_from_json(one_vehicle({}), "plain.json");
   const Scenario defaults = scenario_from_json(
-      one_vehicle({{"cooperation", {{"declaration_ends_search", false}, {"cloverleaf_away_from_neighbours", false}}},
+      one_vehicle({{"cooperation",
+                    {{"declaration_ends_search", false}, {"cloverleaf_away_from_neighbours", false},
+                     {"cloverleaf_turns", false}, {"turns_after_cooperative_declaration", false},
+                     {"turn_zone_m", 20.0}, {"turn_station_m", 30.0}, {"turn_claim_age_s", 120.0},
+                     {"turn_wait_max_s", 1000.0}}},
                    {"avoidance", {{"horizon_s", 0}, {"yield_to_upflow", false}, {"stand_on_distance_m", 8.0}}}}),
       "defaults.json");
   EXPECT_EQ(scenario_digest(defaults), scenario_digest(plain));

@@ -81,6 +81,7 @@ void VehicleComponent::on_info(const msg::RunInfo& info, const components::Sampl
   mission.home_m = config_.home_m;
   mission.t_start_s = info.t_start_s();
   mission.t_max_s = info.t_max_s();
+  mission.vehicle_key = vehicles::vehicle_key(config_.id);
   mission.area_m = Eigen::AlignedBox2d(Eigen::Vector2d(info.area_x_min_m(), info.area_y_min_m()),
                                        Eigen::Vector2d(info.area_x_max_m(), info.area_y_max_m()));
   steps_per_period_ = static_cast<int>(info.steps_per_period());
