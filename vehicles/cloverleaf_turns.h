@@ -4,7 +4,7 @@
 //
 // Beside neighbours a vehicle's own run of consecutive LCDPs near the source
 // — SIZ_T's evidence — is broken by other vehicles working the same place:
-// on 100 runs of swarm3_coop_own, 84 % of the breaks (an LCDP more than ε
+// on 100 runs of swarm3_coop_own, 91 % of the breaks (an LCDP more than ε
 // from the one before) near the source of the vehicles whose SIZ_T failed
 // came with another vehicle within 10 m or one recording an LCDP within 10 m
 // of the same LCDP (README "Swarm", "Coordinated search"). So only one

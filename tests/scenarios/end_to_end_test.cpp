@@ -120,10 +120,13 @@ TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDe
 // 0–299 of swarm3_coop_own.json (master seed 3, results revision 3: runs 37,
 // 75 and 118 at 4.04, 3.53 and 0.07 m — vehicles on cloverleaf legs closing
 // nearly head-on, README "Swarm"), replayed: with the encounter memory all
-// three keep the minimum separation.
+// three keep the minimum separation. And the one the encounter memory still
+// lost on 1000 runs (results revision 4: run 885 at 0.67 m, three vehicles
+// squeezed at one cloverleaf after the cooperative declaration): with the
+// turns of swarm3_coop_own only one of them flies it.
 TEST(EndToEnd, TheEncountersTheOnePeriodAvoidanceLostKeepTheMinimumSeparation) {
   const Scenario s = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop_own.json");
-  for (const std::uint32_t run : {37u, 75u, 118u}) {
+  for (const std::uint32_t run : {37u, 75u, 118u, 885u}) {
     const RunResult r = run_single(s, run, run_seed_for(s, run), {});
     double closest_m = std::numeric_limits<double>::infinity();
     for (const VehicleRunResult& v : r.vehicles) {

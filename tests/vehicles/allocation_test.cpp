@@ -67,23 +67,32 @@ TEST(VehicleAgentAllocation, PlanAndAbsorbAllocateNothingThroughAWholeMission) {
 }
 
 // The same with the cooperative declarators reading a swarm queue that a
-// neighbour's LCDPs join every 20 s, as the world relays them.
+// neighbour's LCDPs join every 20 s, as the world relays them, and the
+// vehicles taking turns (the neighbour, ranked first, stays near its LCDPs).
 TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothing) {
   MissionContext m;
   m.home_m = Eigen::Vector2d(80, -30);
+  m.vehicle_key = 100;
+  AgentParams params;
+  params.cooperation.cloverleaf_turns = true;
   AgentParts parts;
   parts.declarators.push_back(std::make_unique<SizT>(SizTParams{}));
   parts.declarators.push_back(std::make_unique<SizF>(SizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizF>(SwarmSizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizFMeanFlow>(SwarmSizFMeanFlowParams{}));
-  VehicleAgent a(AgentParams{}, m, std::move(parts));
+  VehicleAgent a(params, m, std::move(parts));
   std::uint32_t relayed = 0;
+  const Eigen::Vector2d neighbour(24.0, 12.0);
+  long waiting = 0;
   const long periods = fly_whole_mission(a, [&](long period) {
+    waiting += a.waiting_turn() ? 1 : 0;
     if (period % 200 == 0) a.add_swarm_lcdp({a.pose().t_s, Eigen::Vector2d(21.0 + 0.1 * relayed, 0.5), 0.1, relayed++, 1, 7});
+    a.set_neighbours(&neighbour, 1);
   });
   EXPECT_GT(periods, 1000);
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(relayed, 5u);
+  EXPECT_GT(waiting, 0);  // it did wait its turn
   int cooperative = 0;
   for (const Declaration& d : a.declarations()) cooperative += d.declarator == "swarm_siz_f_mean_flow";
   EXPECT_EQ(cooperative, 1);
