@@ -64,6 +64,7 @@ add_subdirectory(scenarios)
 add_subdirectory(scenarios/bus_run)
 add_subdirectory(scenarios/security)
 add_subdirectory(scenarios/report)
+add_subdirectory(scenarios/studies)
 # The `plume` host, the composition root: above every area, linked to each.
 add_subdirectory(scenarios/app)
 

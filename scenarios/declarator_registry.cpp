@@ -6,6 +6,7 @@
 #include "vehicles/siz_f.h"
 #include "vehicles/siz_t.h"
 #include "vehicles/swarm_siz_f.h"
+#include "vehicles/swarm_siz_f_confirmed.h"
 #include "vehicles/swarm_siz_f_mean_flow.h"
 #include "vehicles/vehicle_config.h"
 
@@ -64,6 +65,44 @@ vehicles::SwarmSizFMeanFlowParams swarm_siz_f_mean_flow_params(const json& p) {
   return {f.epsilon_m, f.n_min};
 }
 
+json swarm_siz_f_confirmed_schema() {
+  json schema = params_schema_of("siz_f");
+  schema["properties"]["epsilon_m"]["default"] = 7.0;
+  schema["properties"]["n_min"]["default"] = 4;
+  schema["properties"]["confirm_s"] = {
+      {"title", "Confirmation time, s"},
+      {"description", "Declares only if the zone already holds over the LCDPs last detected at least this long ago (or the core confirms it)."},
+      {"type", "number"},
+      {"minimum", 0.0},
+      {"maximum", 1000.0},
+      {"default", 60.0}};
+  schema["properties"]["core_m"] = {
+      {"title", "Core radius, m"},
+      {"description", "Radius about p1 of the core that confirms the zone at once."},
+      {"type", "number"},
+      {"exclusiveMinimum", 0.0},
+      {"maximum", 100.0},
+      {"default", 1.0}};
+  schema["properties"]["core_n"] = {
+      {"title", "LCDPs in the core"},
+      {"description", "LCDPs (p1 included) within core_m of p1 that confirm the zone at once (0: only the time confirms)."},
+      {"type", "integer"},
+      {"minimum", 0},
+      {"maximum", 1000},
+      {"default", 3}};
+  return schema;
+}
+
+vehicles::SwarmSizFConfirmedParams swarm_siz_f_confirmed_params(const json& p) {
+  vehicles::SwarmSizFConfirmedParams s;
+  s.epsilon_m = p.at("epsilon_m").get<double>();
+  s.n_min = p.at("n_min").get<int>();
+  s.confirm_s = p.at("confirm_s").get<double>();
+  s.core_m = p.at("core_m").get<double>();
+  s.core_n = p.at("core_n").get<int>();
+  return s;
+}
+
 DeclaratorRegistry with_built_in_declarators() {
   DeclaratorRegistry r("declarator");
   r.add({"siz_t", params_schema_of("siz_t"), nullptr,
@@ -105,6 +144,20 @@ DeclaratorRegistry with_built_in_declarators() {
          },
          [](const json& p) {
            return std::make_unique<vehicles::SwarmSizFMeanFlow>(swarm_siz_f_mean_flow_params(p));
+         }});
+  // The same with the zone confirmed by time or by a core about p1.
+  r.add({"swarm_siz_f_confirmed", swarm_siz_f_confirmed_schema(), nullptr,
+         [](const json& p) {
+           const auto s = swarm_siz_f_confirmed_params(p);
+           char buf[192];
+           std::snprintf(buf, sizeof buf,
+                         "over the swarm's LCDPs along their mean flow, ε_F = %g m, N_min = %d, confirmed after %g s "
+                         "or by %d LCDPs within %g m",
+                         s.epsilon_m, s.n_min, s.confirm_s, s.core_n, s.core_m);
+           return std::string(buf);
+         },
+         [](const json& p) {
+           return std::make_unique<vehicles::SwarmSizFConfirmed>(swarm_siz_f_confirmed_params(p));
          }});
   return r;
 }

@@ -8,7 +8,9 @@ add_library(plume_vehicles_core STATIC
   siz_t.cpp
   siz_f.cpp
   swarm_siz_f.cpp
+  lcdp_front.cpp
   swarm_siz_f_mean_flow.cpp
+  swarm_siz_f_confirmed.cpp
   find_plume.cpp
   maintain_plume.cpp
   reacquire_plume.cpp

@@ -2,10 +2,11 @@
 
 namespace plume::vehicles {
 
-std::uint32_t lcdps_within(const LcdpQueue& queue, const Eigen::Vector2d& centre_m, double radius_m) {
+std::uint32_t lcdps_within(const LcdpQueue& queue, const Eigen::Vector2d& centre_m, double radius_m,
+                           double detected_by_t_s) {
   const double r2 = radius_m * radius_m;
   std::uint32_t inside = 0;
-  for (const Lcdp& l : queue.by_time()) inside += (l.p_m - centre_m).squaredNorm() <= r2;
+  for (const Lcdp& l : queue.by_time()) inside += l.t_s <= detected_by_t_s && (l.p_m - centre_m).squaredNorm() <= r2;
   return inside;
 }
 

@@ -1,12 +1,17 @@
 #pragma once
 // SIZ_F (paper, eq. 7): a zone of constant radius ε_F centred on the most
 // up-flow LCDP under the CURRENT flow direction.
+#include <limits>
+
 #include "vehicles/declarator.h"
 
 namespace plume::vehicles {
 
-// eq. (7)'s survivors around a centre: the LCDPs with |p_i − centre| <= radius_m.
-std::uint32_t lcdps_within(const LcdpQueue& queue, const Eigen::Vector2d& centre_m, double radius_m);
+// eq. (7)'s survivors around a centre: the LCDPs with |p_i − centre| <= radius_m
+// (and, for a cooperative declarator's older zone, last detected at or before
+// detected_by_t_s).
+std::uint32_t lcdps_within(const LcdpQueue& queue, const Eigen::Vector2d& centre_m, double radius_m,
+                           double detected_by_t_s = std::numeric_limits<double>::infinity());
 
 struct SizFParams {
   bool enabled = true;

@@ -313,7 +313,7 @@ void VehicleAgent::run_declarators() {
     const bool swarm = slot.declarator->reads_swarm_lcdps();
     const LcdpQueue& q = swarm ? swarm_queue_ : queue_;
     if (!slot.declared && !q.empty()) {
-      if (const auto d = slot.declarator->evaluate(q)) {
+      if (const auto d = slot.declarator->evaluate_at(q, t_s_)) {
         slot.declared = true;  // each declarator declares once
         const Declaration decl{slot.declarator->name(), t_s_, d->p_m, d->lcdps_used};
         declarations_.push_back(decl);

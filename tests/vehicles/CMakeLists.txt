@@ -14,6 +14,7 @@ add_executable(vehicles_tests
   encounter_test.cpp
   cooperation_test.cpp
   swarm_siz_f_mean_flow_test.cpp
+  swarm_siz_f_confirmed_test.cpp
 )
 target_link_libraries(vehicles_tests PRIVATE plume_vehicles_config GTest::gtest_main plume_warnings)
 gtest_discover_tests(vehicles_tests)

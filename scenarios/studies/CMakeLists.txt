@@ -1,0 +1,4 @@
+# Study programs: not part of `plume`; each writes data for a script under
+# scripts/ (scenarios/studies/README.md).
+add_executable(lcdp_stream lcdp_stream.cpp)
+target_link_libraries(lcdp_stream PRIVATE plume_scenarios CLI11::CLI11 plume_warnings)
