@@ -10,6 +10,12 @@ are the swarm table's: T_D from the first time any vehicle came within 10 m of
 the source, the error of the declared point, the share within 10 m.
 
   scripts/cooperative_rules.py STREAM.jsonl [--rules NAME ...] [--source X Y]
+  scripts/cooperative_rules.py STREAM.jsonl --check DECLARATOR=RULE
+
+--check replays RULE on a stream whose vehicles ran DECLARATOR (and flew on
+after it declared) and exits 1 unless every run's first declaration of
+DECLARATOR is the replay's point, within the recording delay's rounding in
+time: the replay is the declarator (tests/scenarios, CooperativeRulesReplay).
 """
 import argparse
 import json
@@ -144,14 +150,49 @@ def summarize(name, results):
           f"within 10 m {ok}/{n}  >5 m {sum(1 for e in err if e > 5)}  >2 m {sum(1 for e in err if e > 2)}")
 
 
+def check(runs, declarator, rule, source):
+    replayed = {x[0]: x for x in replay(runs, rule, source)}
+    worst_dt = 0.0
+    bad = 0
+    for r in runs:
+        firsts = [(d[1], d[2], d[3]) for v in r["vehicles"] for d in v["declarations"] if d[0] == declarator]
+        got = min(firsts) if firsts else None
+        run, t_d, err = replayed[r["run"]]
+        lc = r["lcdps"]
+        if got is None and t_d is None:
+            continue
+        if got is None or t_d is None:
+            print(f"run {run}: {declarator} {'declared' if got else 'did not declare'}, the replay "
+                  f"{'did not' if t_d is None else 'did'}")
+            bad += 1
+            continue
+        t_replay = t_d + r["near_s"]
+        err_got = math.hypot(got[1] - source[0], got[2] - source[1])
+        dt = got[0] - t_replay
+        worst_dt = max(worst_dt, abs(dt))
+        if abs(err_got - err) > 1e-9 or abs(dt) > 0.15:
+            print(f"run {run}: {declarator} at t {got[0]:.2f} s error {err_got:.6f} m, replay t {t_replay:.2f} s "
+                  f"error {err:.6f} m")
+            bad += 1
+    print(f"check {declarator} = replay: {len(runs) - bad} of {len(runs)} runs agree "
+          f"(largest time difference {worst_dt:.3f} s)")
+    return bad == 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("stream")
     ap.add_argument("--rules", nargs="*", default=None)
     ap.add_argument("--source", nargs=2, type=float, default=[20.0, 0.0])
     ap.add_argument("--dump", help="write per-run results of the first rule to this file")
+    ap.add_argument("--check", metavar="DECLARATOR=RULE")
     a = ap.parse_args()
     runs = load_runs(a.stream)
+    if a.check:
+        declarator, _, name = a.check.partition("=")
+        if name not in RULES:
+            sys.exit(f"cooperative_rules.py: no rule {name!r}; the rules are {', '.join(RULES)}")
+        sys.exit(0 if check(runs, declarator, RULES[name], a.source) else 1)
     names = a.rules or list(RULES)
     for name in names:
         if name not in RULES:

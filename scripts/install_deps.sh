@@ -13,7 +13,8 @@ packages=(
   libssl-dev  # libcrypto: `plume keys` and the credential checks of DDS Security mode
   clang libfuzzer-14-dev  # scripts/fuzz.sh: the libFuzzer harnesses of tests/fuzz
   slurm-wlm munge  # tests/cluster: a real single-node Slurm runs the job-array scripts
-  jq  # tests/cluster: compares summary.json files
+  jq  # tests/cluster: compares summary.json files; tests/scenarios: edits a scenario for the replay test
+  python3  # scripts/cooperative_rules.py: the replay of cooperative declaration rules (README "Swarm", tests/scenarios)
   file  # cpack -G DEB finds the ELF files to hand to dpkg-shlibdeps with it (tests/install)
   cyclonedds-dev cyclonedds-tools  # idl/examples/cyclone_vehicle: the cross-vendor vehicle (C API, idlc) of tests/bus_run
   fastdds-tools  # `fastdds discovery`: the Discovery Server of the discovery tests and multi-host runs (docs/multi_host.md)

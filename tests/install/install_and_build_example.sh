@@ -38,7 +38,7 @@ if "$prefix/bin/plume" validate "$scenario" >"$scratch/plain.log" 2>&1; then
   echo "the installed plume accepted a scenario naming the example's parts" >&2
   exit 1
 fi
-grep -q "/vehicles/0/declarators/2/name: expected a registered declarator (siz_t, siz_f, swarm_siz_f, swarm_siz_f_mean_flow), found \"upflow_centroid\"" \
+grep -q "/vehicles/0/declarators/2/name: expected a registered declarator (siz_t, siz_f, swarm_siz_f, swarm_siz_f_mean_flow, swarm_siz_f_confirmed), found \"upflow_centroid\"" \
   "$scratch/plain.log"
 grep -q "/vehicles/0/behaviors/find_plume/name: expected a registered Find-Plume behavior" "$scratch/plain.log"
 "$host" validate "$scenario"

@@ -59,3 +59,9 @@ foreach(check ${plume_scenario_checks})
                    "${runs_option}")
   set_tests_properties(ScenarioExpectations.${check_name} PROPERTIES TIMEOUT 900)
 endforeach()
+
+# The study script's replay of the cooperative declarators equals the
+# declarators on their own runs (README "Swarm").
+add_test(NAME CooperativeRulesReplay.EqualsTheDeclaratorsOnTheirRuns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cooperative_rules_replay.sh $<TARGET_FILE:lcdp_stream> ${PROJECT_SOURCE_DIR})
+set_tests_properties(CooperativeRulesReplay.EqualsTheDeclaratorsOnTheirRuns PROPERTIES TIMEOUT 300)
