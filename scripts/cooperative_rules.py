@@ -36,7 +36,7 @@ def load_runs(path):
                     lcdps.append((t, x, y, flow, leaf, k))
             lcdps.sort(key=lambda l: (l[0], l[5]))
             runs.append({"run": r["run"], "near_s": min(near) if near else None, "lcdps": lcdps,
-                         "vehicles": r["vehicles"]})
+                         "end_s": r["end_t_s"], "vehicles": r["vehicles"]})
     return runs
 
 
@@ -110,6 +110,9 @@ RULES = {
 for _c in (30, 45, 60, 75, 90):
     for _m, _n in ((1.0, 2), (1.0, 3)):
         RULES[f"confirmed_{_c}s_core_{_m:g}m_{_n}"] = ConfirmedSizF(7.0, 4, _c, _m, _n)
+# Each confirmation alone: the time (no core), the core (a time longer than the mission).
+RULES["confirmed_60s_no_core"] = ConfirmedSizF(7.0, 4, 60.0, 1.0, 0)
+RULES["core_1m_3_only"] = ConfirmedSizF(7.0, 4, 1000.0, 1.0, 3)
 
 # An LCDP is recorded T_above + T_below (0.5 + 3 s, the paper stack's) after
 # its last detection, at the next control period: it reaches the swarm's
@@ -118,12 +121,13 @@ RECORD_DELAY_S = 3.55
 
 
 def replay(runs, rule, source):
-    """The first time the rule holds, checked whenever an LCDP arrives or one
-    becomes as old as an age the rule looks at."""
+    """The first time the rule holds before the run ends, checked whenever an
+    LCDP arrives or one becomes as old as an age the rule looks at."""
     out = []
     for r in runs:
         lc = r["lcdps"]
-        times = sorted({l[0] + RECORD_DELAY_S for l in lc} | {l[0] + a for l in lc for a in rule.ages_s})
+        times = sorted(t for t in {l[0] + RECORD_DELAY_S for l in lc} | {l[0] + a for l in lc for a in rule.ages_s}
+                       if t <= r["end_s"])
         hit = None
         for t in times:
             arrived = [l for l in lc if l[0] + RECORD_DELAY_S <= t + 1e-9]
