@@ -42,6 +42,7 @@ add_library(plume_scenarios STATIC
   work_limits.cpp
   results_summary.cpp
   results_swarm.cpp
+  declarator_display_name.cpp
   results_table.cpp
   results_trace.cpp
   progress.cpp

@@ -1,9 +1,9 @@
 #include "scenarios/results_table.h"
 
-#include <cctype>
 #include <cstdio>
 #include <string_view>
 
+#include "scenarios/declarator_display_name.h"
 #include "scenarios/paper_table1.h"
 
 namespace plume::scenarios {
@@ -36,12 +36,6 @@ std::string mean_with_ci(const char* format, const std::optional<double>& v, con
   if (!v) return "–";
   std::string s = fmt(format, *v);
   if (ci) s += " [" + fmt("%.2f", ci->lo) + ", " + fmt("%.2f", ci->hi) + "]";
-  return s;
-}
-
-std::string upper(std::string_view name) {
-  std::string s(name);
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
 }
 
@@ -145,7 +139,7 @@ std::string swarm_line(const std::string& label, const SwarmSummary& m) {
 }
 
 std::string method_label(const std::string& name, const TableInfo& info) {
-  std::string label = upper(name);
+  std::string label = declarator_display_name(name);
   const auto it = info.declarator_parameters.find(name);
   if (it != info.declarator_parameters.end()) label += " (" + it->second + ")";
   return label;

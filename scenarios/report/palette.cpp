@@ -1,7 +1,5 @@
 #include "scenarios/report/palette.h"
 
-#include <cctype>
-
 #include "vehicles/mode.h"
 
 namespace plume::scenarios::report {
@@ -55,14 +53,6 @@ std::string declarator_colour(std::string_view declarator) {
 
 MarkerShape declarator_marker(std::string_view declarator) {
   return kDeclaratorMarkers[declarator_slot(declarator)];
-}
-
-std::string declarator_display_name(std::string_view declarator) {
-  if (declarator == "swarm_siz_f") return "Cooperative SIZ_F";
-  if (declarator == "swarm_siz_f_mean_flow") return "Cooperative SIZ_F (mean flow)";
-  std::string s(declarator);
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 std::string vehicle_colour(std::size_t index) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "scenarios/declarator_display_name.h"
+
 namespace plume::scenarios::report {
 
 enum class MarkerShape { kCircle, kSquare, kTriangle, kDiamond, kStar, kCross };
@@ -21,9 +23,7 @@ inline constexpr std::uint8_t kModeCount = 5;
 // entry of a fixed cycle (stable for a given name).
 std::string declarator_colour(std::string_view declarator);
 MarkerShape declarator_marker(std::string_view declarator);
-// "SIZ_T" for "siz_t"; "Cooperative SIZ_F" for the swarm's "swarm_siz_f",
-// "Cooperative SIZ_F (mean flow)" for "swarm_siz_f_mean_flow".
-std::string declarator_display_name(std::string_view declarator);
+using scenarios::declarator_display_name;  // scenarios/declarator_display_name.h
 
 // A swarm's vehicles, by their index in the scenario: the ring of their
 // LCDPs, so the figure shows whose LCDPs the swarm shares. Cycles past eight.

@@ -199,6 +199,18 @@ TEST(SwarmScoring, OnlyScenariosWithSeveralVehiclesGetASwarmSection) {
       << md;
 }
 
+// table.md names the cooperative declarators for readers, as the report does
+// (scenarios/declarator_display_name.h), with their parameters beside.
+TEST(SwarmScoring, TheTableNamesCooperativeDeclaratorsForReaders) {
+  const GroupedSummary g = summarize_grouped({declared(0, "a", "swarm_siz_f_confirmed", 200.0, V(1, 0)),
+                                              declared(0, "b", "swarm_siz_f_confirmed", 200.1, V(1, 0))});
+  TableInfo table;
+  table.declarator_parameters["swarm_siz_f_confirmed"] = "ε_F = 7 m";
+  const std::string md = table_markdown(g, table);
+  EXPECT_NE(md.find("| ours: Cooperative SIZ_F (confirmed) (ε_F = 7 m) |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("SWARM_SIZ_F"), std::string::npos) << md;
+}
+
 // One clock: a vehicle that never declared but came near first starts the
 // swarm's T_D; the time from leaving home is the earliest declaration itself.
 TEST(SwarmScoring, FirstDeclarationOnBothClocksOfThePerVehicleRows) {
