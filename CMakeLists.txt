@@ -67,8 +67,6 @@ add_subdirectory(scenarios/report)
 add_subdirectory(scenarios/studies)
 # The `plume` host, the composition root: above every area, linked to each.
 add_subdirectory(scenarios/app)
-# Study programs behind README figures (not part of the installed tools).
-add_subdirectory(studies)
 
 # Install rules, the CMake package (find_package(plume_swarm CONFIG)) and the
 # Debian package (CPack), for building on plume-swarm from another tree.
