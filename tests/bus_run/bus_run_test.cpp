@@ -73,6 +73,22 @@ TEST(BusRun, SwarmOnTheInProcessBusEqualsDirectLoopWithNeighbours) {
   }
 }
 
+// Taking turns (cooperation.cloverleaf_turns) ranks vehicles by the key the
+// vehicle component derives from its id, as the direct loop does: the same
+// runs on both, and different from the runs without turns (they acted).
+TEST(BusRun, SwarmTakingTurnsOnTheInProcessBusEqualsDirectLoop) {
+  Scenario s = load_scenario_file(PLUME_SOURCE_DIR "/scenarios/swarm3_coop_own.json");
+  s.mission.t_max_s = 300.0;
+  s.mission.spin_up_s = 20.0;
+  Scenario without = s;
+  for (VehicleSpec& v : s.vehicles) v.agent.cooperation.turns_after_cooperative_declaration = false;
+  for (VehicleSpec& v : without.vehicles) v.agent.cooperation.cloverleaf_turns = false;
+  const auto seed = run_seed_for(s, 0);
+  const RunResult direct = run_single(s, 0, seed, {});
+  testing::expect_same_run(direct, run_single_inprocess(s, 0, seed, {}));
+  EXPECT_FALSE(direct == run_single(without, 0, seed, {}));
+}
+
 TEST(BusRun, FastDdsBusInOneProcessEqualsInProcessBus) {
   const Scenario s = short_scenario();
   RunOptions o;
