@@ -12,6 +12,7 @@
 #include "vehicles/siz_f.h"
 #include "vehicles/siz_t.h"
 #include "vehicles/swarm_siz_f.h"
+#include "vehicles/swarm_siz_f_confirmed.h"
 #include "vehicles/swarm_siz_f_mean_flow.h"
 
 namespace {
@@ -76,6 +77,7 @@ TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothin
   parts.declarators.push_back(std::make_unique<SizF>(SizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizF>(SwarmSizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizFMeanFlow>(SwarmSizFMeanFlowParams{}));
+  parts.declarators.push_back(std::make_unique<SwarmSizFConfirmed>(SwarmSizFConfirmedParams{}));
   VehicleAgent a(AgentParams{}, m, std::move(parts));
   std::uint32_t relayed = 0;
   const long periods = fly_whole_mission(a, [&](long period) {
@@ -84,9 +86,14 @@ TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothin
   EXPECT_GT(periods, 1000);
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(relayed, 5u);
-  int cooperative = 0;
-  for (const Declaration& d : a.declarations()) cooperative += d.declarator == "swarm_siz_f_mean_flow";
-  EXPECT_EQ(cooperative, 1);
+  int mean_flow = 0;
+  int confirmed = 0;
+  for (const Declaration& d : a.declarations()) {
+    mean_flow += d.declarator == "swarm_siz_f_mean_flow";
+    confirmed += d.declarator == "swarm_siz_f_confirmed";
+  }
+  EXPECT_EQ(mean_flow, 1);
+  EXPECT_EQ(confirmed, 1);
 }
 
 }  // namespace
