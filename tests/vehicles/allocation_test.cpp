@@ -12,6 +12,7 @@
 #include "vehicles/siz_f.h"
 #include "vehicles/siz_t.h"
 #include "vehicles/swarm_siz_f.h"
+#include "vehicles/swarm_siz_f_confirmed.h"
 #include "vehicles/swarm_siz_f_mean_flow.h"
 
 namespace {
@@ -80,6 +81,7 @@ TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothin
   parts.declarators.push_back(std::make_unique<SizF>(SizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizF>(SwarmSizFParams{}));
   parts.declarators.push_back(std::make_unique<SwarmSizFMeanFlow>(SwarmSizFMeanFlowParams{}));
+  parts.declarators.push_back(std::make_unique<SwarmSizFConfirmed>(SwarmSizFConfirmedParams{}));
   VehicleAgent a(params, m, std::move(parts));
   std::uint32_t relayed = 0;
   const Eigen::Vector2d neighbour(24.0, 12.0);
@@ -93,9 +95,14 @@ TEST(VehicleAgentAllocation, CooperativeDeclaratorsAndRelayedLcdpsAllocateNothin
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(relayed, 5u);
   EXPECT_GT(waiting, 0);  // it did wait its turn
-  int cooperative = 0;
-  for (const Declaration& d : a.declarations()) cooperative += d.declarator == "swarm_siz_f_mean_flow";
-  EXPECT_EQ(cooperative, 1);
+  int mean_flow = 0;
+  int confirmed = 0;
+  for (const Declaration& d : a.declarations()) {
+    mean_flow += d.declarator == "swarm_siz_f_mean_flow";
+    confirmed += d.declarator == "swarm_siz_f_confirmed";
+  }
+  EXPECT_EQ(mean_flow, 1);
+  EXPECT_EQ(confirmed, 1);
 }
 
 }  // namespace
