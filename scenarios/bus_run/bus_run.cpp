@@ -104,6 +104,7 @@ RunResult run_on_bus(components::Bus& bus, const Scenario& scenario, std::uint32
     throw std::runtime_error("run " + wc.run_id + " did not finish within " +
                              std::to_string(options.wall_limit.count()) + " s of wall time");
   }
+  if (recorder.gap()) throw std::runtime_error("run " + wc.run_id + ": " + *recorder.gap());
   return recorder.result();
 }
 

@@ -81,6 +81,15 @@ RunRecorder::Track* RunRecorder::speaker(const std::string& id, const SampleOrig
   return t;
 }
 
+void RunRecorder::record_gap(const Track& t, const char* what, std::uint32_t first, std::uint32_t next) {
+  if (gap_) return;
+  gap_ = "the record of " + t.out.id + " is incomplete: its " + what + " of period" +
+         (next - first > 1 ? "s " + std::to_string(first) + " to " + std::to_string(next - 1)
+                           : " " + std::to_string(first)) +
+         " never arrived (period " + std::to_string(next) + " did): lost in transport";
+  std::fprintf(stderr, "%s: %s\n", senders_.who().c_str(), gap_->c_str());
+}
+
 void RunRecorder::reject(Track& t, const std::string& reason) {
   t.out.rejected_reason = reason;
   std::fprintf(stderr, "%s: vehicle %s rejected: %s\n", senders_.who().c_str(), t.out.id.c_str(), reason.c_str());
@@ -105,8 +114,23 @@ void RunRecorder::on_declaration(const msg::SourceDeclaration& d, const SampleOr
   Track* t = speaker(d.vehicle_id().to_string(), origin, "SourceDeclaration");
   if (!t) return;
   if (const world::Reason why = world::check_source_declaration(d, limits_)) return reject(*t, *why);
-  t->out.declarations.push_back(
-      {d.declarator().to_string(), mission_t(d.t_s()), Eigen::Vector2d(d.x_m(), d.y_m()), d.lcdps_used()});
+  DeclarationRecord r{d.declarator().to_string(), mission_t(d.t_s()), Eigen::Vector2d(d.x_m(), d.y_m()),
+                      d.lcdps_used()};
+  // SourceDeclaration is keyed by vehicle and declarator, and a DDS reader
+  // hands over one instance after the other: two declarators that declare in
+  // one period arrive in key order, not in the order the vehicle published
+  // them (siz_f before siz_t). Kept in (time, the vehicle's declarator order)
+  // — the order a vehicle publishes in, and the in-process bus delivers.
+  const auto& names = t->out.declarators;
+  const auto rank = [&names](const DeclarationRecord& x) {
+    return std::make_pair(x.t_s, std::find(names.begin(), names.end(), x.declarator) - names.begin());
+  };
+  auto& kept = t->out.declarations;
+  kept.insert(std::upper_bound(kept.begin(), kept.end(), r,
+                               [&rank](const DeclarationRecord& a, const DeclarationRecord& b) {
+                                 return rank(a) < rank(b);
+                               }),
+              std::move(r));
 }
 
 void RunRecorder::on_status(const msg::RunStatus& s, const SampleOrigin& origin) {
@@ -170,6 +194,8 @@ void RunRecorder::on_state(const msg::VehicleState& s, const SampleOrigin& origi
   if (const world::Reason why = world::check_vehicle_state(s, limits_)) return reject(*t, *why);
   // A re-sent answer repeats a period already seen: keep the first copy.
   if (t->has_state && s.period() <= t->last_period) return;
+  const std::uint32_t expected = t->has_state ? t->last_period + 1 : 0;
+  if (s.period() != expected) return record_gap(*t, "VehicleState", expected, s.period());
   t->has_state = true;
   t->last_period = s.period();
   t->out.end_t_s = mission_t(s.t_s());

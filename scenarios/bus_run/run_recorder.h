@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,9 +73,15 @@ class RunRecorder final : public components::Component {
   // vehicle's participant and has matched the world and every vehicle's
   // VehicleState writer; the world starts the run only then.
   void step(Clock::time_point now) override;
-  bool finished() const override { return finished_; }
+  bool finished() const override { return finished_ || gap_; }
   // The run so far (complete once finished()).
   RunResult result() const;
+  // Lock-step sends every vehicle's answer of every period, in order, on one
+  // reliable writer: a period that never arrived was lost in transport and
+  // the record (first time near the source, closest approach, trace) would
+  // be wrong without saying so. Set, with what is missing, at the first gap;
+  // the recorder is then finished and its result must not be used.
+  const std::optional<std::string>& gap() const { return gap_; }
 
  private:
   struct Track {
@@ -94,6 +101,8 @@ class RunRecorder final : public components::Component {
   Track* speaker(const std::string& id, const components::SampleOrigin& origin, const char* what);
   // The vehicle's own sample is invalid: scored `rejected` from here on.
   void reject(Track& t, const std::string& reason);
+  // Periods first .. next-1 of `what` never arrived: the record has a gap.
+  void record_gap(const Track& t, const char* what, std::uint32_t first, std::uint32_t next);
   // A sample of the world's that fails its check is ignored and said.
   bool from_world(const components::SampleOrigin& origin, const char* what, const world::Reason& why);
   void on_info(const plume_msgs::msg::RunInfo& info, const components::SampleOrigin& origin);
@@ -120,6 +129,7 @@ class RunRecorder final : public components::Component {
   std::uint32_t final_period_ = 0;
   bool finished_ = false;         // ... and every vehicle's last answer is in
   bool announced_ = false;
+  std::optional<std::string> gap_;
   components::SenderBinding senders_;  // "world" and each vehicle id
   world::SampleLimits limits_;         // from the world's RunInfo
 
