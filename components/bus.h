@@ -154,6 +154,12 @@ class Bus {
   // the owner thread ignores it (the owner steps after spin_once anyway).
   virtual void set_after_delivery(std::function<void()> after) { (void)after; }
 
+  // True once every reader matched by this bus's writers has acknowledged
+  // every sample they wrote: a process that leaves earlier takes with it
+  // what a lagging reader still had to get repaired from the writers'
+  // history. The in-process bus delivers inside publish(): always true.
+  virtual bool acknowledged() const { return true; }
+
   virtual std::string_view kind() const = 0;
 
  protected:

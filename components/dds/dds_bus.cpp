@@ -94,6 +94,7 @@ struct DdsBus::Impl {
     TransportListener listener;
   };
   std::vector<ReaderState*> readers;  // null = removed while spinning
+  std::vector<fdds::DataWriter*> writers;  // for acknowledged()
   int spinning = 0;
 
   // kTransportThread. Whoever holds `executor` may run handlers and the
@@ -200,8 +201,11 @@ class DdsWriter final : public detail::WriterImpl {
  public:
   // `publisher`: the bus's, or one of the writer's own (a key's partition), deleted with it.
   DdsWriter(std::shared_ptr<DdsBus::Impl> impl, fdds::Publisher* publisher, fdds::DataWriter* writer)
-      : impl_(std::move(impl)), publisher_(publisher), writer_(writer) {}
+      : impl_(std::move(impl)), publisher_(publisher), writer_(writer) {
+    impl_->writers.push_back(writer_);
+  }
   ~DdsWriter() override {
+    impl_->writers.erase(std::remove(impl_->writers.begin(), impl_->writers.end(), writer_), impl_->writers.end());
     publisher_->delete_datawriter(writer_);
     if (publisher_ != impl_->publisher) impl_->participant->delete_publisher(publisher_);
   }
@@ -299,6 +303,12 @@ std::string DdsBus::wire_topic_name(const std::string& topic) const {
 
 // A key's writer publishes in the bus's own partition (none, or its identity
 // under DDS Security) and in the key's, where only that key's readers read.
+bool DdsBus::acknowledged() const {
+  for (auto* w : impl_->writers)
+    if (w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) != ReturnCode_t::RETCODE_OK) return false;
+  return true;
+}
+
 std::shared_ptr<detail::WriterImpl> DdsBus::make_writer(const std::string& topic, const TypeOps& ops,
                                                         const TopicQos& qos, const std::string& key) {
   auto& t = topic_on(*impl_->participant, wire_topic_name(topic), ops, options_.ros2_naming);

@@ -46,6 +46,7 @@ class DdsBus final : public Bus {
 
   std::size_t spin_once(std::chrono::microseconds max_wait) override;
   void set_after_delivery(std::function<void()> after) override;
+  bool acknowledged() const override;
   std::string_view kind() const override { return "dds"; }
 
   // Peers' endpoints Fast DDS refused to match, one message per topic and

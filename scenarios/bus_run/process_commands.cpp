@@ -26,6 +26,8 @@ namespace {
 
 using Clock = components::Component::Clock;
 constexpr int kExitPeerGone = 3;
+// The scorer saw a gap in what lock-step must deliver (RunRecorder::gap()).
+constexpr int kExitIncompleteRecord = 5;
 namespace msg = plume_msgs::msg;
 
 struct CommonArgs {
@@ -114,11 +116,16 @@ bool spin_supervised(components::Bus& bus, const std::vector<components::Compone
   return true;
 }
 
-// Keeps delivering for a moment so the last samples (the final RunStatus, the
-// last answer) reach their readers before this process's writers vanish.
-void linger(components::Bus& bus, double s = 0.3) {
-  const auto end = Clock::now() + seconds(s);
-  while (Clock::now() < end) bus.spin_once(std::chrono::microseconds(1000));
+// Keeps delivering until every reader has acknowledged this process's last
+// samples (the final RunStatus, the last answer, the last events), so a
+// reader that lagged — a scorer on a loaded host — still gets them repaired
+// from the writers' history; a fixed 0.3 s here lost a lagging scorer the
+// run's end (it then heard nothing and gave up). At most kLingerMax: a
+// reader that died stays matched until its lease (10 s) runs out.
+constexpr auto kLingerMax = std::chrono::seconds(5);
+void linger(components::Bus& bus) {
+  const auto end = Clock::now() + kLingerMax;
+  while (!bus.acknowledged() && Clock::now() < end) bus.spin_once(std::chrono::microseconds(1000));
 }
 
 Scenario load(const CommonArgs& a) {
@@ -223,6 +230,7 @@ int score_command(const CommonArgs& a, const std::string& result_path, bool trac
     std::fprintf(stderr, "plume score: %s\n", why.c_str());
     return kExitPeerGone;
   }
+  if (recorder.gap()) return kExitIncompleteRecord;
   const nlohmann::json j = recorder.result();
   if (result_path.empty() || result_path == "-") {
     std::printf("%s\n", j.dump().c_str());

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <cstdio>
 #include <fstream>
@@ -128,20 +129,23 @@ std::vector<std::string> command(const std::string& path, const char* what, std:
   return {PLUME_EXE, what, path, "--domain", std::to_string(domain), "--silence-timeout", silence_timeout_s};
 }
 
-// Waits, as a silent listener on the run's domain, until the world reports the
-// lock-step mission under way. A fixed sleep is not enough: on a loaded
-// machine discovery and the spin-up can take longer than any sleep we guess.
-bool wait_until_running(std::uint32_t domain, std::chrono::seconds limit) {
+// Waits, as a silent listener on the run's domain, until the world reports
+// `phase` (or a later one). A fixed sleep is not enough: on a loaded machine
+// discovery and the spin-up can take longer than any sleep we guess.
+bool wait_for_phase(std::uint32_t domain, std::uint8_t phase, std::chrono::seconds limit) {
   components::DdsBusOptions options;
   options.domain_id = domain;
   components::DdsBus bus(options);
-  bool running = false;
+  bool reached = false;
   auto status_in = bus.subscribe(components::topics::kRunStatus, [&](const plume_msgs::msg::RunStatus& s) {
-    if (s.phase() == plume_msgs::msg::RunStatus_Constants::PHASE_RUNNING) running = true;
+    if (s.phase() >= phase) reached = true;
   });
   const auto until = std::chrono::steady_clock::now() + limit;
-  while (!running && std::chrono::steady_clock::now() < until) bus.spin_once(std::chrono::milliseconds(20));
-  return running;
+  while (!reached && std::chrono::steady_clock::now() < until) bus.spin_once(std::chrono::milliseconds(20));
+  return reached;
+}
+bool wait_until_running(std::uint32_t domain, std::chrono::seconds limit) {
+  return wait_for_phase(domain, plume_msgs::msg::RunStatus_Constants::PHASE_RUNNING, limit);
 }
 
 TEST(ProcessRun, KilledVehicleIsLostTheRunCompletesAndTheNextRunWorks) {
@@ -191,6 +195,68 @@ TEST(ProcessRun, KilledVehicleIsLostTheRunCompletesAndTheNextRunWorks) {
   EXPECT_FALSE(again.vehicles[0].lost);
   EXPECT_FALSE(again.vehicles[1].lost);
 }
+
+// The scorer is not on the lock-step's path: on a loaded host it falls
+// behind the world and the vehicles, and the run must still be recorded bit
+// for bit. SIGSTOP makes the lag certain instead of lucky: with the writers
+// keeping 32 samples, a 0.3 s pause lost hundreds of periods of answers
+// (the scorer now says so and fails with status 5; before, it recorded
+// another first time near the source); with a fixed 0.3 s linger at the end,
+// a scorer paused over the end never heard it and gave up with status 3.
+class PausedScorer : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PausedScorer, RecordsWhatTheInProcessBusDoes) {
+  const bool over_the_end = GetParam();
+  const auto vehicles = nlohmann::json::array({{{"id", "auv1"}}, {{"id", "auv2"}, {"home_m", {80.0, 30.0}}}});
+  // Mid-run: a mission long enough (6000 rounds) to still run after the pause.
+  const std::string path = write_scenario(over_the_end ? "procpauseend" : "procpause", vehicles,
+                                          over_the_end ? 120.0 : 600.0, 1);
+  const std::uint32_t domain = components::testing::test_domain_id(over_the_end ? 58 : 57);
+  const fs::path result = fs::temp_directory_path() /
+                          ("plume-pause-" + std::to_string(getpid()) + (over_the_end ? "-end" : "") + ".json");
+  auto score = command(path, "score", domain, "10");
+  score.insert(score.end(), {"--result", result.string()});
+  auto world = command(path, "world", domain, "10");
+  world.insert(world.end(), {"--answer-timeout", "10"});
+  auto v1 = command(path, "vehicle", domain, "10");
+  v1.insert(v1.end(), {"--id", "auv1"});
+  auto v2 = command(path, "vehicle", domain, "10");
+  v2.insert(v2.end(), {"--id", "auv2"});
+
+  ChildProcess scorer(score), w(world), a1(v1), a2(v2);
+  ASSERT_TRUE(wait_until_running(domain, 60s)) << "the run never started";
+  std::this_thread::sleep_for(300ms);  // well into the mission
+  ASSERT_EQ(w.poll(), -1) << "the world ended before the scorer could be paused";
+  ::kill(scorer.pid(), SIGSTOP);
+  if (over_the_end) {
+    // Paused until the world has reported the end, and longer than the old linger.
+    const bool ended = wait_for_phase(domain, plume_msgs::msg::RunStatus_Constants::PHASE_FINISHED, 60s);
+    std::this_thread::sleep_for(500ms);
+    ::kill(scorer.pid(), SIGCONT);
+    ASSERT_TRUE(ended) << "the run never ended";
+  } else {
+    std::this_thread::sleep_for(1s);  // hundreds of rounds, or thousands on an idle machine
+    const int world_status = w.poll();
+    ::kill(scorer.pid(), SIGCONT);
+    ASSERT_EQ(world_status, -1) << "the world ended while the scorer was paused";
+  }
+  EXPECT_EQ(scorer.wait(), 0);
+  EXPECT_EQ(w.wait(), 0);
+  EXPECT_EQ(a1.wait(), 0);
+  EXPECT_EQ(a2.wait(), 0);
+  std::ifstream in(result);
+  ASSERT_TRUE(in.good()) << "the scorer wrote no result";
+  const RunResult across = nlohmann::json::parse(in).get<RunResult>();
+  const Scenario s = load_scenario_file(path);
+  const RunResult local = run_single_inprocess(s, 0, run_seed_for(s, 0), RunOptions{});
+  testing::expect_same_run(local, across);
+  EXPECT_EQ(score_run(scoring_params(s), local), score_run(scoring_params(s), across));
+}
+
+INSTANTIATE_TEST_SUITE_P(ProcessRun, PausedScorer, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                           return std::string(i.param ? "OverTheRunsEnd" : "MidRun");
+                         });
 
 TEST(ProcessRun, WhenTheWorldDiesTheOthersLeaveWithStatus3) {
   const std::string path = write_scenario("procworld", nlohmann::json::array({{{"id", "auv1"}}}), 600.0);

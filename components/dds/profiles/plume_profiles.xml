@@ -16,9 +16,17 @@
                (components/dds/discovery.h).
   Writers / readers:
     plume_reliable  reliable, volatile: the lock-step topics and events. The
-                    reader keeps all until taken; the writer keeps the last 32
-                    per instance (lock-step has one in flight per vehicle) so
-                    unacknowledged samples cannot fill the shared-memory segment.
+                    reader keeps all until taken; the writer keeps up to 4096
+                    unacknowledged samples per instance. Lock-step has one
+                    answer in flight for the world, but the scorer is not on
+                    the lock-step's path: on a loaded host it falls behind, and
+                    what it has not got when the writer drops a sample is lost
+                    for good (a GAP; with 32, a scorer paused for 0.3 s lost
+                    328 periods of a vehicle's answers, and a loaded one
+                    recorded another first time near the source than the
+                    in-process bus). 4096 rounds is seconds of lag; volatile
+                    samples leave the history once every reader acknowledged
+                    them, so the depth costs memory only while a reader lags.
                     nackSupressionDuration 10 ms: with Fast DDS's 0 every sample
                     sent to a reader wakes the writer's event thread at once (a
                     timer per reader, restarted per sample); with 10 ms a timer
@@ -27,16 +35,19 @@
                     for a sample sent less than 10 ms ago is ignored; the
                     reader repeats it on the next heartbeat (100 ms).
     plume_latched   reliable, transient-local: RunInfo, RunStatus, VehicleAnnounce,
-                    for late joiners. The writer keeps its last sample; the
+                    for late joiners. The writer keeps its last sample and
+                    heartbeats every 100 ms (Fast DDS's 3 s would repair a
+                    lost end of run only after its writer left); the
                     reader keeps all until taken: of several announces matched
                     at once (vehicles, a scorer, any other peer) a reader's
                     KEEP_LAST 1 would lose all but the last of an instance
                     and the run would never start.
     plume_reliable_keyless, plume_latched_keyless
                     the same for ROS 2 mode, where every type is keyless (rmw's
-                    types have no key): one instance per topic, so the writer
-                    keeps 256 samples in it (one latched assignment per vehicle
-                    of the largest swarm, with room) and the reader all.
+                    types have no key): one instance per topic, so the latched
+                    writer keeps 256 samples in it (one assignment per vehicle
+                    of the largest swarm, with room), the reliable one 4096
+                    as above, and the reader all.
   Every profile raises the instance limit from Fast DDS's default of 10:
   every topic is keyed by vehicle (or run), so with the default an eleventh
   announcing vehicle (10 vehicles and the scorer) was silently refused by
@@ -105,11 +116,11 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>102400</max_samples>
+          <max_samples>1048576</max_samples>
           <max_instances>256</max_instances>
-          <max_samples_per_instance>400</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -148,6 +159,9 @@
           <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="plume_latched">
       <qos>
@@ -172,11 +186,11 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
