@@ -68,7 +68,8 @@ RunResult run_in_processes(const ProcessRunOptions& o, const Scenario& scenario,
   score_argv.insert(score_argv.end(), {"--result", result_file.string()});
   if (run_options.record_trace) score_argv.push_back("--trace");
   auto world_argv = common("world");
-  world_argv.insert(world_argv.end(), {"--answer-timeout", std::to_string(o.answer_timeout_s)});
+  world_argv.insert(world_argv.end(), {"--answer-timeout", std::to_string(o.answer_timeout_s), "--observers",
+                                       std::to_string(o.observers)});
 
   // Under DDS Security two Fast DDS 2.9 participants that discover each other
   // at the same instant sometimes never finish their authentication

@@ -35,6 +35,9 @@ struct ProcessRunOptions {
   std::string discovery_server;  // --discovery-server of every component  // the world waits this long for every vehicle (external ones too) and the scorer
   double wall_limit_s = 600.0;
   std::string security_dir;     // DDS Security credentials (plume keys); empty: none
+  // Observers the world waits for (`plume world --observers`): the scorer,
+  // plus any listener the caller starts beside the run that announces itself.
+  std::size_t observers = 1;
 };
 
 RunResult run_in_processes(const ProcessRunOptions& options, const Scenario& scenario, std::uint32_t run_index,

@@ -16,6 +16,13 @@
 //   run_status         RunStatus phase 3 with SPEAK_AS lost
 //   rogue_9            announces rogue1 .. rogue9 (not in the scenario), every 50 ms
 //   rogue_1            announces "world/plume" (not in the scenario), every 50 ms
+// With one ATTACK and no credentials it also reads the vehicles' VehicleState, LcdpEvent
+// and SourceDeclaration and, once it has the run's RunInfo, announces itself
+// as the observer "hostile": a world started with one observer more
+// (`--observers 2`) then starts the run only once the attacker is in it,
+// however slowly it discovered the run (a 300 ms head start was not always
+// enough on a loaded machine: the 60 s mission was over before it forged
+// anything). Observers get nothing a stranger does not.
 // On SIGTERM it prints, per topic, whether its writer was refused and how
 // many readers it ever matched, how many RunInfo samples it received and
 // how many samples it forged.
@@ -44,6 +51,7 @@
 #include <vector>
 
 #include "components/dds/security_properties.h"
+#include "plume_msgs/msg/LcdpEventPubSubTypes.h"
 #include "plume_msgs/msg/RunInfoPubSubTypes.h"
 #include "plume_msgs/msg/RunStatusPubSubTypes.h"
 #include "plume_msgs/msg/SensorReadingPubSubTypes.h"
@@ -63,6 +71,7 @@ struct Port {
   std::string topic;
   DataWriter* writer = nullptr;
   int max_matched = 0;
+  Topic* dds_topic = nullptr;
 };
 
 }  // namespace
@@ -106,7 +115,7 @@ int main(int argc, char** argv) {
     Topic* t = participant->create_topic(name, ts.get_type_name(), TOPIC_QOS_DEFAULT);
     DataWriterQos q = DATAWRITER_QOS_DEFAULT;
     q.reliability().kind = RELIABLE_RELIABILITY_QOS;
-    ports.push_back({name, t ? pub->create_datawriter(t, q) : nullptr, 0});
+    ports.push_back({name, t ? pub->create_datawriter(t, q) : nullptr, 0, t});
     return t;
   };
   Topic* info_topic = open("plume/run_info", new msg::RunInfoPubSubType());
@@ -123,6 +132,20 @@ int main(int argc, char** argv) {
   reading_qos.reliability().kind = RELIABLE_RELIABILITY_QOS;
   reading_qos.history().kind = KEEP_ALL_HISTORY_QOS;
   DataReader* reading_reader = reading_topic ? sub->create_datareader(reading_topic, reading_qos) : nullptr;
+  // An observer's readers (the vehicles wait for every observer to match
+  // their writers), drained every round so none holds the run's writers back.
+  DataReader* state_reader = nullptr;
+  DataReader* declaration_reader = nullptr;
+  DataReader* lcdp_reader = nullptr;
+  if (has_attack && !with_security) {  // not "all": its writers must match no reader
+    TypeSupport lcdp_type(new msg::LcdpEventPubSubType());
+    lcdp_type.register_type(participant);
+    Topic* lcdp_topic = participant->create_topic("plume/lcdp_event", lcdp_type.get_type_name(), TOPIC_QOS_DEFAULT);
+    state_reader = ports[2].dds_topic ? sub->create_datareader(ports[2].dds_topic, reading_qos) : nullptr;
+    declaration_reader = ports[3].dds_topic ? sub->create_datareader(ports[3].dds_topic, reading_qos) : nullptr;
+    lcdp_reader = lcdp_topic ? sub->create_datareader(lcdp_topic, reading_qos) : nullptr;
+  }
+  bool announced_observer = false;
   DataWriter* announce_writer = ports[1].writer;
   DataWriter* state_writer = ports[2].writer;
   DataWriter* declaration_writer = ports[3].writer;
@@ -188,6 +211,25 @@ int main(int argc, char** argv) {
         runinfo_received += theirs;
         if (theirs) run = got;
       }
+    }
+    if ((state_reader || declaration_reader || lcdp_reader) && runinfo_received && !announced_observer &&
+        announce_writer) {
+      msg::VehicleAnnounce observer;
+      observer.vehicle_id("hostile");
+      observer.run_id(run_id);
+      observer.kind("observer");
+      announced_observer = announce_writer->write(&observer);
+    }
+    {
+      SampleInfo si;
+      msg::SensorReading r;  // the answering attacks take them below
+      while (!answers && reading_reader && reading_reader->take_next_sample(&r, &si) == ReturnCode_t::RETCODE_OK) {}
+      msg::VehicleState s;
+      while (state_reader && state_reader->take_next_sample(&s, &si) == ReturnCode_t::RETCODE_OK) {}
+      msg::SourceDeclaration d;
+      while (declaration_reader && declaration_reader->take_next_sample(&d, &si) == ReturnCode_t::RETCODE_OK) {}
+      msg::LcdpEvent e;
+      while (lcdp_reader && lcdp_reader->take_next_sample(&e, &si) == ReturnCode_t::RETCODE_OK) {}
     }
     if (attack == "all") {
       state.period(round % 2 ? 4000000000u : round);

@@ -13,7 +13,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -65,11 +64,15 @@ class HostilePeer : public ::testing::TestWithParam<Attack> {
     delete undisturbed_;
   }
 
-  static RunResult run(std::uint32_t domain) {
+  // observers 2: the scorer and the attacker, which announces itself once it
+  // has the run's RunInfo (hostile_peer.cpp), so the run cannot be over
+  // before the attack has begun.
+  static RunResult run(std::uint32_t domain, std::size_t observers = 1) {
     ProcessRunOptions o;
     o.plume_exe = PLUME_EXE;
     o.scenario_path = *scenario_path_;
     o.domain_base = domain;
+    o.observers = observers;
     const Scenario s = load_scenario_file(*scenario_path_);
     return run_in_processes(o, s, 0, run_seed_for(s, 0), RunOptions{});
   }
@@ -93,8 +96,7 @@ TEST_P(HostilePeer, LeavesTheRunsResultUnchanged) {
   const fs::path report = temp_dir(GetParam().name) / "report.txt";
   ChildProcess hostile({PLUME_HOSTILE_PEER, std::to_string(domain), "hostile1/0", "auv1", GetParam().name},
                        report.string());
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the attacker is there first
-  const RunResult attacked = run(domain);
+  const RunResult attacked = run(domain, 2);
   hostile.terminate();
   EXPECT_EQ(hostile.wait(), 0);
   const std::string said = read_file(report);
