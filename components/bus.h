@@ -39,6 +39,7 @@ class ReaderImpl {
  public:
   virtual ~ReaderImpl() = default;
   virtual std::size_t matched_writers() const = 0;
+  virtual bool matched_writer_of(const SampleOrigin& origin) const = 0;
 };
 using ErasedHandler = std::function<void(const void* sample, const SampleOrigin& origin)>;
 }  // namespace detail
@@ -69,6 +70,10 @@ class Subscriber {
   // has matched this reader may still see its samples dropped until this
   // side has matched it too, so a listener that must miss nothing waits here.
   std::size_t matched_writers() const { return impl_->matched_writers(); }
+  // This reader has matched a writer of the sender `origin` (on the
+  // in-process bus: any writer; delivery needs no discovery). Counting
+  // writers is not enough where strangers may write too.
+  bool matched_writer_of(const SampleOrigin& origin) const { return impl_->matched_writer_of(origin); }
 
  private:
   friend class Bus;

@@ -74,6 +74,7 @@ class Reader final : public detail::ReaderImpl {
     if (topic_->latched) handler_(topic_->latched.get(), topic_->latched_origin);
   }
   std::size_t matched_writers() const override { return topic_->writers; }
+  bool matched_writer_of(const SampleOrigin&) const override { return topic_->writers > 0; }
   ~Reader() override {
     for (auto& r : topic_->readers)
       if (r == &handler_) r = nullptr;

@@ -28,6 +28,11 @@ class SenderBinding {
   // refused: counted, and the first refusal of each sender said.
   bool admits(const std::string& name, const SampleOrigin& origin, const char* what);
   bool bound(const std::string& name) const { return owners_.count(name) > 0; }
+  // The sender bound to `name`, or null.
+  const SampleOrigin* owner(const std::string& name) const {
+    const auto it = owners_.find(name);
+    return it == owners_.end() ? nullptr : &it->second;
+  }
   std::size_t bound_count() const { return owners_.size(); }
 
   // Says `message` once per (sender, message kind): for refusals other than

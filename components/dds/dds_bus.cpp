@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -80,10 +81,14 @@ struct DdsBus::Impl {
   DdsDelivery delivery = DdsDelivery::kWaitSet;
 
   struct ReaderState;
-  // kTransportThread: Fast DDS calls it on its receive thread.
+  // Fast DDS calls it on its own threads: on_data_available (kTransportThread
+  // only) to deliver, on_subscription_matched to keep which participants'
+  // writers the reader has matched (matched_writer_of()).
   struct TransportListener final : fdds::DataReaderListener {
     Impl* impl = nullptr;
+    ReaderState* state = nullptr;
     void on_data_available(fdds::DataReader*) override { impl->deliver_on_transport_thread(); }
+    void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override;
   };
   struct ReaderState {
     fdds::Subscriber* subscriber = nullptr;  // the bus's, or the reader's own (a key's partition)
@@ -92,6 +97,10 @@ struct DdsBus::Impl {
     detail::ErasedHandler handler;
     void* sample = nullptr;
     TransportListener listener;
+    // Writers matched, by their participant's GUID prefix (a publication's
+    // handle is its writer's GUID, prefix first).
+    std::mutex matched_mutex;
+    std::map<SampleOrigin, int> matched_writers;  // guarded by matched_mutex
   };
   std::vector<ReaderState*> readers;  // null = removed while spinning
   std::vector<fdds::DataWriter*> writers;  // for acknowledged()
@@ -151,6 +160,17 @@ struct DdsBus::Impl {
     }
   }
 };
+
+void DdsBus::Impl::TransportListener::on_subscription_matched(fdds::DataReader*,
+                                                              const fdds::SubscriptionMatchedStatus& info) {
+  SampleOrigin writer;
+  for (std::size_t i = 0; i < writer.prefix.size(); ++i)
+    writer.prefix[i] = info.last_publication_handle.value[static_cast<unsigned>(i)];
+  std::lock_guard<std::mutex> lock(state->matched_mutex);
+  auto& count = state->matched_writers[writer];
+  count += info.current_count_change;
+  if (count <= 0) state->matched_writers.erase(writer);
+}
 
 std::size_t DdsBus::Impl::deliver_all() {
   std::size_t delivered = 0;
@@ -243,12 +263,15 @@ class DdsReader final : public detail::ReaderImpl {
     state_->reader->get_subscription_matched_status(status);
     return static_cast<std::size_t>(status.current_count);
   }
+  bool matched_writer_of(const SampleOrigin& origin) const override {
+    std::lock_guard<std::mutex> lock(state_->matched_mutex);
+    return state_->matched_writers.count(origin) > 0;
+  }
   ~DdsReader() override {
     if (impl_->delivery == DdsDelivery::kWaitSet) {
       impl_->waitset.detach_condition(state_->reader->get_statuscondition());
-    } else {
-      state_->reader->set_listener(nullptr);
     }
+    state_->reader->set_listener(nullptr);
     for (auto& r : impl_->readers)
       if (r == state_.get()) r = nullptr;
     impl_->compact();
@@ -361,9 +384,11 @@ std::shared_ptr<detail::ReaderImpl> DdsBus::make_reader(const std::string& topic
   if (!key.empty()) reader_qos.resource_limits().allocated_samples = 1;
   const bool on_transport = impl_->delivery == DdsDelivery::kTransportThread;
   state->listener.impl = impl_.get();
+  state->listener.state = state.get();
   state->reader = state->subscriber->create_datareader(
-      &t, reader_qos, on_transport ? &state->listener : nullptr,
-      on_transport ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
+      &t, reader_qos, &state->listener,
+      on_transport ? fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched()
+                   : fdds::StatusMask::subscription_matched());
   if (!state->reader) {
     if (state->subscriber != impl_->subscriber) impl_->participant->delete_subscriber(state->subscriber);
     throw std::runtime_error("cannot create DDS reader on " + t.get_name() + (key.empty() ? "" : " for " + key));

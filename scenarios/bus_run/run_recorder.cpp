@@ -157,10 +157,13 @@ void RunRecorder::step(Clock::time_point) {
       state_in_.matched_writers() < vehicles) {
     return;
   }
-  // Everything the run sends comes after this announce: know who may send it first.
+  // Everything the run sends comes after this announce: know who may send it
+  // first, and have matched each vehicle's own VehicleState writer — a
+  // stranger's writers count toward matched_writers() too, and a sample of a
+  // writer not matched yet is dropped (its period 0 would be missing: gap()).
   if (!senders_.bound(kWorld)) return;
   for (const auto& [id, t] : tracks_)
-    if (!senders_.bound(id)) return;
+    if (!senders_.bound(id) || !state_in_.matched_writer_of(*senders_.owner(id))) return;
   msg::VehicleAnnounce a;
   a.vehicle_id("scorer");
   a.run_id(config_.run_id);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -129,23 +130,37 @@ std::vector<std::string> command(const std::string& path, const char* what, std:
   return {PLUME_EXE, what, path, "--domain", std::to_string(domain), "--silence-timeout", silence_timeout_s};
 }
 
-// Waits, as a silent listener on the run's domain, until the world reports
-// `phase` (or a later one). A fixed sleep is not enough: on a loaded machine
-// discovery and the spin-up can take longer than any sleep we guess.
-bool wait_for_phase(std::uint32_t domain, std::uint8_t phase, std::chrono::seconds limit) {
-  components::DdsBusOptions options;
-  options.domain_id = domain;
-  components::DdsBus bus(options);
-  bool reached = false;
-  auto status_in = bus.subscribe(components::topics::kRunStatus, [&](const plume_msgs::msg::RunStatus& s) {
-    if (s.phase() >= phase) reached = true;
-  });
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (!reached && std::chrono::steady_clock::now() < until) bus.spin_once(std::chrono::milliseconds(20));
-  return reached;
-}
+// A silent listener on the run's domain: the latest phase the world has
+// reported. A fixed sleep is not enough: on a loaded machine discovery and
+// the spin-up can take longer than any sleep we guess. Made before the run's
+// processes start, it misses none of a short run's phases.
+class PhaseWatch {
+ public:
+  explicit PhaseWatch(std::uint32_t domain) : bus_(options(domain)) {
+    status_in_ = bus_.subscribe(components::topics::kRunStatus, [this](const plume_msgs::msg::RunStatus& s) {
+      phase_ = std::max(phase_, static_cast<int>(s.phase()));
+    });
+  }
+  // True once the world has reported `phase` or a later one.
+  bool wait_for(std::uint8_t phase, std::chrono::seconds limit) {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (phase_ < phase && std::chrono::steady_clock::now() < until) bus_.spin_once(std::chrono::milliseconds(20));
+    return phase_ >= phase;
+  }
+
+ private:
+  static components::DdsBusOptions options(std::uint32_t domain) {
+    components::DdsBusOptions o;
+    o.domain_id = domain;
+    return o;
+  }
+  components::DdsBus bus_;
+  components::Subscriber<plume_msgs::msg::RunStatus> status_in_;
+  int phase_ = -1;
+};
+
 bool wait_until_running(std::uint32_t domain, std::chrono::seconds limit) {
-  return wait_for_phase(domain, plume_msgs::msg::RunStatus_Constants::PHASE_RUNNING, limit);
+  return PhaseWatch(domain).wait_for(plume_msgs::msg::RunStatus_Constants::PHASE_RUNNING, limit);
 }
 
 TEST(ProcessRun, KilledVehicleIsLostTheRunCompletesAndTheNextRunWorks) {
@@ -223,14 +238,16 @@ TEST_P(PausedScorer, RecordsWhatTheInProcessBusDoes) {
   auto v2 = command(path, "vehicle", domain, "10");
   v2.insert(v2.end(), {"--id", "auv2"});
 
+  namespace phases = plume_msgs::msg::RunStatus_Constants;
+  PhaseWatch watch(domain);
   ChildProcess scorer(score), w(world), a1(v1), a2(v2);
-  ASSERT_TRUE(wait_until_running(domain, 60s)) << "the run never started";
-  std::this_thread::sleep_for(300ms);  // well into the mission
+  ASSERT_TRUE(watch.wait_for(phases::PHASE_RUNNING, 60s)) << "the run never started";
+  if (!over_the_end) std::this_thread::sleep_for(300ms);  // well into the mission
   ASSERT_EQ(w.poll(), -1) << "the world ended before the scorer could be paused";
   ::kill(scorer.pid(), SIGSTOP);
   if (over_the_end) {
     // Paused until the world has reported the end, and longer than the old linger.
-    const bool ended = wait_for_phase(domain, plume_msgs::msg::RunStatus_Constants::PHASE_FINISHED, 60s);
+    const bool ended = watch.wait_for(phases::PHASE_FINISHED, 60s);
     std::this_thread::sleep_for(500ms);
     ::kill(scorer.pid(), SIGCONT);
     ASSERT_TRUE(ended) << "the run never ended";

@@ -46,7 +46,7 @@ TEST(DdsBus, DeliversEverySampleInPublicationOrder) {
   }));
   got.clear();
   // Bursts of 10 between spins, as a component publishes: well inside the
-  // writer's 32-sample history per instance (components/dds/profiles).
+  // writer's history per instance (components/dds/profiles).
   for (std::uint32_t i = 0; i < 500; ++i) {
     msg::LcdpEvent e;
     e.vehicle_id("auv1");
@@ -66,6 +66,37 @@ TEST(DdsBus, DeliversEverySampleInPublicationOrder) {
     if (v != 1000000u) seq.push_back(v);
   ASSERT_EQ(seq.size(), 500u);
   for (std::uint32_t i = 0; i < 500; ++i) EXPECT_EQ(seq[i], i);
+}
+
+// The scorer waits for each vehicle's own writer, not for a count of
+// writers that a stranger's may fill; a process leaves once its samples are
+// acknowledged.
+TEST(DdsBus, KnowsWhoseWritersAReaderMatchedAndWhenItsSamplesAreAcknowledged) {
+  DdsBusOptions options;
+  options.domain_id = testing::test_domain_id(2);
+  DdsBus writer_bus(options), reader_bus(options);
+  const Topic<msg::LcdpEvent> topic{"plume/test_matched_writer"};
+  SampleOrigin sender;
+  std::size_t got = 0;
+  auto r = reader_bus.subscribe(topic, [&](const msg::LcdpEvent&, const SampleOrigin& o) {
+    sender = o;
+    ++got;
+  });
+  SampleOrigin stranger;
+  stranger.prefix.fill(0x5a);
+  EXPECT_FALSE(r.matched_writer_of(stranger));
+  {
+    auto w = writer_bus.advertise(topic);
+    ASSERT_TRUE(spin_both(writer_bus, reader_bus, [&] {
+      w.publish(msg::LcdpEvent{});
+      return got > 0;
+    }));
+    EXPECT_TRUE(r.matched_writer_of(sender));
+    EXPECT_FALSE(r.matched_writer_of(stranger));
+    EXPECT_TRUE(spin_both(writer_bus, reader_bus, [&] { return writer_bus.acknowledged(); }));
+  }
+  // The writer is gone: its participant has no writer matched any more.
+  EXPECT_TRUE(spin_both(writer_bus, reader_bus, [&] { return !r.matched_writer_of(sender); }));
 }
 
 TEST(DdsBus, LateJoiningReaderGetsTransientLocalSample) {
