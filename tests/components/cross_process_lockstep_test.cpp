@@ -54,7 +54,9 @@ TEST(CrossProcessLockstep, KilledParticipantIsDroppedAfterTimeoutAndMasterFinish
   testing::TickerOptions to;
   to.rounds = 400;
   to.expected_participants = 2;
-  to.lockstep.answer_timeout = 500ms;
+  // 500 ms dropped the survivor too in 4 of 10 repeats under three busy
+  // loops (scripts/under_load.sh): a live peer may be that slow on a loaded host.
+  to.lockstep.answer_timeout = 3s;
   testing::Ticker ticker(bus, to);
   ChildProcess survivor({PLUME_LOCKSTEP_PEER, std::to_string(domain), "survivor"});
   ChildProcess victim({PLUME_LOCKSTEP_PEER, std::to_string(domain), "victim"});
