@@ -39,6 +39,7 @@ class ReaderImpl {
  public:
   virtual ~ReaderImpl() = default;
   virtual std::size_t matched_writers() const = 0;
+  virtual bool matched_writer_of(const SampleOrigin& origin) const = 0;
 };
 using ErasedHandler = std::function<void(const void* sample, const SampleOrigin& origin)>;
 }  // namespace detail
@@ -69,6 +70,10 @@ class Subscriber {
   // has matched this reader may still see its samples dropped until this
   // side has matched it too, so a listener that must miss nothing waits here.
   std::size_t matched_writers() const { return impl_->matched_writers(); }
+  // This reader has matched a writer of the sender `origin` (on the
+  // in-process bus: any writer; delivery needs no discovery). Counting
+  // writers is not enough where strangers may write too.
+  bool matched_writer_of(const SampleOrigin& origin) const { return impl_->matched_writer_of(origin); }
 
  private:
   friend class Bus;
@@ -153,6 +158,12 @@ class Bus {
   // waking the owner thread first. Empty: none. A bus whose handlers run on
   // the owner thread ignores it (the owner steps after spin_once anyway).
   virtual void set_after_delivery(std::function<void()> after) { (void)after; }
+
+  // True once every reader matched by this bus's writers has acknowledged
+  // every sample they wrote: a process that leaves earlier takes with it
+  // what a lagging reader still had to get repaired from the writers'
+  // history. The in-process bus delivers inside publish(): always true.
+  virtual bool acknowledged() const { return true; }
 
   virtual std::string_view kind() const = 0;
 
