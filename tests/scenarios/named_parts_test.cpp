@@ -154,6 +154,21 @@ TEST(NamedDeclarators, UserDeclaratorIsRunAndDeclares) {
   EXPECT_EQ(scenario_to_json(parse_scenario(scenario_to_json(s).dump(), "again")), scenario_to_json(s));
 }
 
+// The confirmed cooperative declarator: its defaults fill in, its bounds are
+// checked with the place (a careless confirm_s, core_m or key).
+TEST(NamedDeclarators, TheConfirmedCooperativeDeclaratorsParametersAreFilledAndBounded) {
+  const json doc = paper_table1();
+  const Scenario s = scenario_from_json(listed(doc, json::parse(R"([{"name": "swarm_siz_f_confirmed"}])")), "ok");
+  EXPECT_EQ(s.vehicles[0].declarators[0].params,
+            json::parse(R"({"epsilon_m": 7.0, "n_min": 4, "confirm_s": 60.0, "core_m": 1.0, "core_n": 3})"));
+  EXPECT_HAS(errors_of(listed(doc, json::parse(R"([{"name": "swarm_siz_f_confirmed", "params": {"confirm_s": -5}}])"))),
+             "bad.json: /vehicles/0/declarators/0/params/confirm_s: expected a number in [0, 1000]");
+  EXPECT_HAS(errors_of(listed(doc, json::parse(R"([{"name": "swarm_siz_f_confirmed", "params": {"core_m": 0}}])"))),
+             "/vehicles/0/declarators/0/params/core_m: expected a number in (0, 100]");
+  EXPECT_HAS(errors_of(listed(doc, json::parse(R"([{"name": "swarm_siz_f_confirmed", "params": {"core_nn": 3}}])"))),
+             "params/core_nn: unknown key \"core_nn\"; did you mean \"core_n\"?");
+}
+
 TEST(NamedDeclarators, UnknownNameSaysWhereAndSuggests) {
   const std::string e = errors_of(listed(paper_table1(), json::parse(R"([{"name": "siz_ff"}])")));
   EXPECT_HAS(e, "bad.json: /vehicles/0/declarators/0/name: expected a registered declarator (siz_t, siz_f");
