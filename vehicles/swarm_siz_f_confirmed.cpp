@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "vehicles/lcdp_front.h"
 #include "vehicles/siz_f.h"
+#include "vehicles/swarm_siz_f_mean_flow.h"
 
 namespace plume::vehicles {
 
@@ -15,20 +15,13 @@ std::optional<DeclaredPoint> SwarmSizFConfirmed::evaluate(const LcdpQueue& swarm
 }
 
 std::optional<DeclaredPoint> SwarmSizFConfirmed::evaluate_at(const LcdpQueue& swarm_queue, double t_s) const {
-  if (swarm_queue.empty()) return std::nullopt;
-  const Lcdp& front = mean_flow_front(swarm_queue);
-  const std::uint32_t inside = lcdps_within(swarm_queue, front.p_m, params_.epsilon_m);
-  if (static_cast<int>(inside) <= params_.n_min) return std::nullopt;
-  const DeclaredPoint declared{front.p_m, inside};
+  const auto declared = mean_flow_zone(swarm_queue, params_.epsilon_m, params_.n_min);
+  if (!declared) return std::nullopt;
   if (params_.core_n > 0 &&
-      static_cast<int>(lcdps_within(swarm_queue, front.p_m, params_.core_m)) >= params_.core_n) {
+      static_cast<int>(lcdps_within(swarm_queue, declared->p_m, params_.core_m)) >= params_.core_n) {
     return declared;
   }
-  const double old_by_t_s = t_s - params_.confirm_s;
-  const Lcdp* old_front = mean_flow_front_detected_by(swarm_queue, old_by_t_s);
-  if (old_front == nullptr) return std::nullopt;
-  const std::uint32_t old_inside = lcdps_within(swarm_queue, old_front->p_m, params_.epsilon_m, old_by_t_s);
-  if (static_cast<int>(old_inside) <= params_.n_min) return std::nullopt;
+  if (!mean_flow_zone(swarm_queue, params_.epsilon_m, params_.n_min, t_s - params_.confirm_s)) return std::nullopt;
   return declared;
 }
 

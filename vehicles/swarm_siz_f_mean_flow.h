@@ -14,6 +14,8 @@
 // the time its LCDPs were made. On 300 runs of swarm3_coop (ε_F 6 m, N_min 4
 // for both) this cut the mean first-declaration error from 1.92 m to 1.42 m
 // and the runs beyond 5 m from 32 to 16 (README "Swarm").
+#include <limits>
+
 #include "vehicles/declarator.h"
 
 namespace plume::vehicles {
@@ -22,6 +24,12 @@ struct SwarmSizFMeanFlowParams {
   double epsilon_m = 6.0;  // ε_F, zone radius (paper: 6 m), bounds (0, 100]
   int n_min = 6;           // declare only if MORE than n_min LCDPs are in the zone, bounds [0, 1000]
 };
+
+// The rule over the LCDPs last detected at or before detected_by_t_s (every
+// LCDP by default): their front p1 along their mean flow (lcdp_front.h) and
+// its zone, declared if more than n_min of those LCDPs lie within epsilon_m.
+std::optional<DeclaredPoint> mean_flow_zone(const LcdpQueue& queue, double epsilon_m, int n_min,
+                                            double detected_by_t_s = std::numeric_limits<double>::infinity());
 
 class SwarmSizFMeanFlow final : public Declarator {
  public:
