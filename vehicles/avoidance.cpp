@@ -69,6 +69,12 @@ std::optional<Command> Avoidance::step(const Eigen::Vector2d& p_m, double headin
       // which is one sense for both.
       side = turn > 0.0 ? 1 : turn < 0.0 ? -1 : (cross(d, starboard) < 0.0 ? 1 : -1);
       memory_.keep(i, side);
+    } else if (turn * side < 0.0 && c_m >= kSideSwitchM) {
+      // The prediction has left the agreed side by more than a flicker:
+      // both vehicles of the pair see the same |c| and d × w, so both take
+      // the predicted side in the same period.
+      side = -side;
+      memory_.keep(i, side);
     }
     if (c_m > 0.0 && turn * side > 0.0) {
       // c on the agreed side: widen it (−c/|c|) while it is short.

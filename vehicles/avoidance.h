@@ -16,9 +16,10 @@
 // line of sight turns in, the same for both vehicles of a pair, since their
 // d and w are exact opposites — goes into the encounter memory
 // (encounter_memory.h) and is kept until the neighbour stops closing or
-// leaves engage_distance_m. While c lies on that side the vehicle widens the
+// leaves engage_distance_m, or until c lies kSideSwitchM on the other side
+// (then that side is agreed). While c lies on that side the vehicle widens the
 // pass, e = −c/|c|, as long as |c| < pass_distance_m; when the prediction
-// swaps sides (c a few centimetres in a near head-on close, or a neighbour
+// swaps sides by less (c a few centimetres in a near head-on close, or a neighbour
 // whose turn sweeps its predicted pass across) it holds the agreed side:
 // e = −s·perp(d/|d|) (across the line of sight, turning it on in sense s),
 // tilted away from the neighbour by β = 90° · (engage − |d|) / (engage − min),
@@ -63,6 +64,16 @@ struct AvoidanceParams {
 // two vehicles measure slightly different flows, so near zero they could
 // both think themselves the up-flow one).
 inline constexpr double kRightOfWayBandM = 2.0;
+
+// An agreed side is held while the closest approach c flickers across, and
+// given up for the predicted one once c lies this far on the other side.
+// Holding it further makes the pair cross each other's track to pass on it:
+// two vehicles turning into a near head-on close (run 572 of
+// swarm3_coop_own, results revision 4: c 0.14 m at the threat, then 2–3 m
+// on the other side as both turned; held, they closed to 4.63 m). A few
+// centimetres (run 80) stay within it. Chosen on 300 runs
+// (vehicles/README.md, "Avoidance").
+inline constexpr double kSideSwitchM = 0.5;
 
 // One neighbour as avoidance sees it: its position and, when it could be
 // estimated, its velocity relative to the vehicle (w = v_q − v_p).
