@@ -11,11 +11,17 @@ the source, the error of the declared point, the share within 10 m.
 
   scripts/cooperative_rules.py STREAM.jsonl [--rules NAME ...] [--source X Y]
   scripts/cooperative_rules.py STREAM.jsonl --check DECLARATOR=RULE
+  scripts/cooperative_rules.py STREAM.jsonl --bound T_D ...
 
 --check replays RULE on a stream whose vehicles ran DECLARATOR (and flew on
 after it declared) and exits 1 unless every run's first declaration of
 DECLARATOR is the replay's point, within the recording delay's rounding in
 time: the replay is the declarator (tests/scenarios, CooperativeRulesReplay).
+
+--bound gives, for each T_D, the error of the swarm LCDP nearest the source
+among those that reached the queues by T_D after the swarm came within 10 m:
+no rule that declares one of the swarm's LCDPs can be more accurate at that
+time, so the figures bound every such rule by the behaviour that made them.
 """
 import argparse
 import json
@@ -183,6 +189,26 @@ def check(runs, declarator, rule, source):
     return bad == 0
 
 
+def nearest_lcdp_bound(runs, t_d_s, source):
+    """Per run with a near-source time, the distance from the source of the
+    nearest LCDP that arrived by near_s + t_d_s (None if none had)."""
+    out = []
+    for r in runs:
+        if r["near_s"] is None:
+            continue
+        arrived = [l for l in r["lcdps"] if l[0] + RECORD_DELAY_S <= r["near_s"] + t_d_s + 1e-9]
+        out.append(min((math.hypot(l[1] - source[0], l[2] - source[1]) for l in arrived), default=None))
+    return out
+
+
+def summarize_bound(t_d_s, errors):
+    made = [e for e in errors if e is not None]
+    n = len(errors)
+    print(f"nearest LCDP by T_D {t_d_s:6.1f} s  runs {n}  with an LCDP {len(made)}  "
+          f"error mean {statistics.mean(made):5.2f} m  median {statistics.median(made):4.2f} m  "
+          f"within 0.75 m {sum(1 for e in made if e <= 0.75)}  within 1 m {sum(1 for e in made if e <= 1.0)}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("stream")
@@ -190,8 +216,13 @@ def main():
     ap.add_argument("--source", nargs=2, type=float, default=[20.0, 0.0])
     ap.add_argument("--dump", help="write per-run results of the first rule to this file")
     ap.add_argument("--check", metavar="DECLARATOR=RULE")
+    ap.add_argument("--bound", nargs="+", type=float, metavar="T_D")
     a = ap.parse_args()
     runs = load_runs(a.stream)
+    if a.bound:
+        for t_d_s in a.bound:
+            summarize_bound(t_d_s, nearest_lcdp_bound(runs, t_d_s, a.source))
+        return
     if a.check:
         declarator, _, name = a.check.partition("=")
         if name not in RULES:
