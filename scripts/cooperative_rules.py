@@ -190,23 +190,30 @@ def check(runs, declarator, rule, source):
 
 
 def nearest_lcdp_bound(runs, t_d_s, source):
-    """Per run with a near-source time, the distance from the source of the
-    nearest LCDP that arrived by near_s + t_d_s (None if none had)."""
+    """Per run with a near-source time: the distance from the source of the
+    nearest LCDP that arrived by near_s + t_d_s (None if none had), and the
+    nearest any vehicle's track had passed by then."""
     out = []
     for r in runs:
         if r["near_s"] is None:
             continue
-        arrived = [l for l in r["lcdps"] if l[0] + RECORD_DELAY_S <= r["near_s"] + t_d_s + 1e-9]
-        out.append(min((math.hypot(l[1] - source[0], l[2] - source[1]) for l in arrived), default=None))
+        by_s = r["near_s"] + t_d_s
+        arrived = [l for l in r["lcdps"] if l[0] + RECORD_DELAY_S <= by_s + 1e-9]
+        lcdp = min((math.hypot(l[1] - source[0], l[2] - source[1]) for l in arrived), default=None)
+        passed = min((math.hypot(p[1] - source[0], p[2] - source[1])
+                      for v in r["vehicles"] for p in v["track"] if p[0] <= by_s), default=None)
+        out.append((lcdp, passed))
     return out
 
 
-def summarize_bound(t_d_s, errors):
-    made = [e for e in errors if e is not None]
-    n = len(errors)
-    print(f"nearest LCDP by T_D {t_d_s:6.1f} s  runs {n}  with an LCDP {len(made)}  "
+def summarize_bound(t_d_s, bounds):
+    made = [b[0] for b in bounds if b[0] is not None]
+    far = [b for b in bounds if b[0] is not None and b[0] > 2.0]
+    passed = sum(1 for b in far if b[1] is not None and b[1] <= 1.0)
+    print(f"nearest LCDP by T_D {t_d_s:6.1f} s  runs {len(bounds)}  with an LCDP {len(made)}  "
           f"error mean {statistics.mean(made):5.2f} m  median {statistics.median(made):4.2f} m  "
-          f"within 0.75 m {sum(1 for e in made if e <= 0.75)}  within 1 m {sum(1 for e in made if e <= 1.0)}")
+          f"within 0.75 m {sum(1 for e in made if e <= 0.75)}  within 1 m {sum(1 for e in made if e <= 1.0)}  "
+          f"beyond 2 m {len(far)} (a vehicle passed within 1 m of the source in {passed})")
 
 
 def main():
