@@ -16,7 +16,8 @@ constexpr const char* kSwarm = "swarm";
 
 // Shares of the runs, interval computed here (Wilson) from the counts.
 constexpr const char* kRunShares[][2] = {
-    {"spurious_rate", "spurious"}, {"over_time_rate", "over_time"}, {"lost_rate", "lost"}};
+    {"spurious_rate", "spurious"}, {"over_time_rate", "over_time"}, {"lost_rate", "lost"},
+    {"search_ended_rate", "search_ended"}};
 // Shares of the successes; summary.json carries their intervals.
 constexpr const char* kBinShares[][2] = {
     {"within_2m_share", "within_2m"}, {"within_2_5m_share", "within_2_5m"}, {"within_5_10m_share", "within_5_10m"}};

@@ -14,9 +14,12 @@
 //    each coordinate's draws in a block of their own.
 // 4: swarm avoidance with encounter memory (vehicles/encounter_memory.h):
 //    a pass side kept per encounter, threats weighted by their depth.
+// 5: scoring: a declarator that had not declared when a cooperative
+//    declaration ended its vehicle's search is `search_ended`, no longer
+//    `over_time` (runs of cooperation.declaration_ends_search only).
 
 namespace plume::scenarios {
 
-inline constexpr int kResultsRevision = 4;
+inline constexpr int kResultsRevision = 5;
 
 }  // namespace plume::scenarios

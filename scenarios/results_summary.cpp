@@ -85,6 +85,7 @@ nlohmann::ordered_json summary_to_json(const Summary& m) {
   j["over_time"] = m.over_time;
   j["lost"] = m.lost;
   j["rejected"] = m.rejected;
+  j["search_ended"] = m.search_ended;
   j["mean_dx_m"] = opt(m.mean_dx_m);
   j["mean_dx_m_ci95"] = interval_json(m.mean_dx_m_ci95);
   j["mean_dy_m"] = opt(m.mean_dy_m);
@@ -128,6 +129,7 @@ Summary summary_from_json(const nlohmann::json& j) {
   m.over_time = whole_number_at<std::uint32_t>(j, "over_time");
   m.lost = whole_number_at<std::uint32_t>(j, "lost");
   m.rejected = j.value("rejected", 0U);  // absent in summaries written before the outcome existed
+  m.search_ended = j.value("search_ended", 0U);  // likewise
   m.mean_dx_m = get_opt(j, "mean_dx_m");
   m.mean_dy_m = get_opt(j, "mean_dy_m");
   m.mean_error_m = get_opt(j, "mean_error_m");

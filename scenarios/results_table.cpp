@@ -73,6 +73,7 @@ std::string our_line(const std::string& label, const Summary& m) {
                          std::to_string(m.over_time) + " of " + std::to_string(m.runs);
   if (m.lost) spurious += " (lost: " + std::to_string(m.lost) + ")";
   if (m.rejected) spurious += " (rejected: " + std::to_string(m.rejected) + ")";
+  if (m.search_ended) spurious += " (search ended by a cooperative declaration: " + std::to_string(m.search_ended) + ")";
   return "| " + label + " | " + count_of(m.success, m.runs, m.success_rate_ci95) + " | " + spurious +
          " | Δx̄ = " + mean_with_ci("%.2f m", m.mean_dx_m, m.mean_dx_m_ci95) +
          ", Δȳ = " + mean_with_ci("%.2f m", m.mean_dy_m, m.mean_dy_m_ci95) +

@@ -65,6 +65,11 @@ struct VehicleRunResult {
   // only): the first reason, naming the field and value. Scored `rejected`.
   std::optional<std::string> rejected_reason;
   double end_t_s = 0.0;                         // mission time when the vehicle stopped
+  // Mission time at the start of the first period the vehicle answered in
+  // Return-Home (or Done): its search was over — every declarator had
+  // declared, or a cooperative declaration ended it
+  // (cooperation.declaration_ends_search). Absent if it searched to the end.
+  std::optional<double> search_over_t_s;
   // Smallest distance in the plane to another vehicle at the same world step
   // (closest_approach.h); absent without another vehicle in the run.
   std::optional<double> closest_neighbour_m;
@@ -74,7 +79,8 @@ struct VehicleRunResult {
     return id == o.id && declarators == o.declarators && declarations == o.declarations &&
            lcdps == o.lcdps && first_near_source_t_s == o.first_near_source_t_s &&
            mission_complete == o.mission_complete && lost == o.lost && rejected_reason == o.rejected_reason &&
-           end_t_s == o.end_t_s && closest_neighbour_m == o.closest_neighbour_m && trace == o.trace;
+           end_t_s == o.end_t_s && search_over_t_s == o.search_over_t_s &&
+           closest_neighbour_m == o.closest_neighbour_m && trace == o.trace;
   }
 };
 

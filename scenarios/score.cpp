@@ -9,12 +9,14 @@ std::string_view to_string(Outcome outcome) {
     case Outcome::kOverTime: return "over_time";
     case Outcome::kLost: return "lost";
     case Outcome::kRejected: return "rejected";
+    case Outcome::kSearchEnded: return "search_ended";
   }
   return "unknown";
 }
 
 std::optional<Outcome> outcome_from_string(std::string_view text) {
-  for (Outcome o : {Outcome::kSuccess, Outcome::kSpurious, Outcome::kOverTime, Outcome::kLost, Outcome::kRejected}) {
+  for (Outcome o : {Outcome::kSuccess, Outcome::kSpurious, Outcome::kOverTime, Outcome::kLost, Outcome::kRejected,
+                    Outcome::kSearchEnded}) {
     if (to_string(o) == text) return o;
   }
   return std::nullopt;

@@ -15,7 +15,10 @@ namespace plume::scenarios {
 
 // kRejected: the scorer refused one of the vehicle's own samples (an
 // impossible value: README "Security"); nothing of that vehicle counts.
-enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost, kRejected };
+// kSearchEnded: no declaration, because a cooperative declaration ended the
+// vehicle's search before T_max (cooperation.declaration_ends_search) — not a
+// failure by T_max, so not kOverTime.
+enum class Outcome : std::uint8_t { kSuccess, kSpurious, kOverTime, kLost, kRejected, kSearchEnded };
 
 std::string_view to_string(Outcome outcome);
 std::optional<Outcome> outcome_from_string(std::string_view text);

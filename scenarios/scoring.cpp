@@ -33,7 +33,9 @@ Score score_declarator(const ScoringParams& params, std::uint32_t run, std::uint
   const auto& d = input.first_declaration;
   // A declaration after T_max does not count: the mission has failed by then.
   if (!d || d->t_s > params.t_max_s) {
-    s.outcome = input.lost ? Outcome::kLost : Outcome::kOverTime;
+    s.outcome = input.lost                       ? Outcome::kLost
+                : input.search_over_before_t_max ? Outcome::kSearchEnded
+                                                 : Outcome::kOverTime;
     return s;
   }
   s.x_m = d->p_m.x();
@@ -90,6 +92,7 @@ Summary summarize(const std::vector<const Score*>& scores) {
       case Outcome::kOverTime: ++m.over_time; break;
       case Outcome::kLost: ++m.lost; break;
       case Outcome::kRejected: ++m.rejected; break;
+      case Outcome::kSearchEnded: ++m.search_ended; break;
     }
   }
   m.success_rate = m.runs ? static_cast<double>(m.success) / m.runs : 0.0;
@@ -146,6 +149,7 @@ std::vector<Score> score_run(const ScoringParams& params, const RunResult& run) 
       in.first_near_source_t_s = v.first_near_source_t_s;
       in.lcdps_at_end = static_cast<std::uint32_t>(v.lcdps.size());
       in.lost = v.lost;
+      in.search_over_before_t_max = v.search_over_t_s && *v.search_over_t_s < params.t_max_s;
       in.rejected_reason = v.rejected_reason;
       for (const DeclarationRecord& d : v.declarations) {
         if (d.declarator != name) continue;

@@ -5,6 +5,8 @@
 //   success   — declared within success_radius_m (10 m) of the source by T_max;
 //   spurious  — declared farther than that;
 //   over_time — no declaration by T_max;
+//   search_ended — no declaration: a cooperative declaration ended the
+//                  vehicle's search before T_max;
 //   lost      — the vehicle was dropped by the world before it declared;
 //   rejected  — the scorer refused one of the vehicle's own samples (Score.reason).
 // Error bins use closed upper bounds: [0, 2], (2, 5], (5, 10] metres, so an
@@ -75,6 +77,9 @@ struct DeclaratorInput {
   std::optional<double> first_near_source_t_s;        // ProximityTracker::first_t_s()
   std::uint32_t lcdps_at_end = 0;                     // LCDPs recorded by the end of the mission
   bool lost = false;                                  // dropped by the world
+  // The vehicle's search was over before T_max (VehicleRunResult::search_over_t_s):
+  // without a declaration of this declarator, a cooperative one ended it.
+  bool search_over_before_t_max = false;
   std::optional<std::string> rejected_reason;         // the scorer refused one of its samples
   LcdpStatistics lcdp_stats;                          // of the LCDPs up to the declaration (or the end)
 };
@@ -92,6 +97,7 @@ struct Summary {
   std::uint32_t over_time = 0;
   std::uint32_t lost = 0;
   std::uint32_t rejected = 0;  // vehicles refused for an invalid sample of their own
+  std::uint32_t search_ended = 0;  // no declaration: a cooperative declaration ended the search
   std::optional<double> mean_dx_m, mean_dy_m, mean_error_m;
   std::uint32_t within_2m = 0, within_2_5m = 0, within_5_10m = 0;
   std::optional<double> mean_time_to_declare_s;  // T̄_D (paper, section IV: from first within 10 m), over successes that had come that close

@@ -184,6 +184,7 @@ RunResult run_single(const Scenario& scenario, std::uint32_t run_index, std::uin
       }
       s.agent.clear_events();
       out.end_t_s = mission_time_s(s.agent.time_s(), t_start_s, dt_s);
+      if (!out.search_over_t_s && search_over(s.agent.mode())) out.search_over_t_s = out.end_t_s;
     }
     // members is in vehicle-id order, so these are too (the relay's order).
     std::swap(shared_lcdps, next_lcdps);

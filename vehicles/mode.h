@@ -34,6 +34,10 @@ inline constexpr ModeTransition kModeTransitions[] = {
     {Mode::kReturnHome, Mode::kDone, "arrived within the home radius"},
 };
 
+// Return-Home and Done: the search is over (its declarators declared, a
+// cooperative declaration ended it, or T_max passed).
+constexpr bool search_over(Mode mode) { return mode == Mode::kReturnHome || mode == Mode::kDone; }
+
 constexpr bool is_transition_allowed(Mode from, Mode to) {
   for (const ModeTransition& t : kModeTransitions) {
     if (t.from == from && t.to == to) return true;

@@ -6,6 +6,7 @@
 #include "components/run_phase.h"
 #include "components/topics.h"
 #include "scenarios/single_run.h"
+#include "vehicles/mode.h"
 
 namespace plume::scenarios {
 
@@ -203,6 +204,9 @@ void RunRecorder::on_state(const msg::VehicleState& s, const SampleOrigin& origi
   t->last_period = s.period();
   t->out.end_t_s = mission_t(s.t_s());
   t->out.mission_complete = s.mission_complete();
+  if (!t->out.search_over_t_s && search_over(static_cast<vehicles::Mode>(s.mode()))) {
+    t->out.search_over_t_s = t->out.end_t_s;
+  }
   maybe_finish();
   observe_separation(*t, s);
   for (const auto& p : s.poses()) t->near.observe(mission_t(p.t_s()), Eigen::Vector2d(p.x_m(), p.y_m()));

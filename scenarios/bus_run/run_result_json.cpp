@@ -43,6 +43,7 @@ void to_json(nlohmann::json& j, const RunResult& r) {
     jv["lost"] = v.lost;
     if (v.rejected_reason) jv["rejected_reason"] = *v.rejected_reason;
     jv["end_t_s"] = v.end_t_s;
+    jv["search_over_t_s"] = v.search_over_t_s ? nlohmann::json(*v.search_over_t_s) : nlohmann::json(nullptr);
     jv["closest_neighbour_m"] =
         v.closest_neighbour_m ? nlohmann::json(*v.closest_neighbour_m) : nlohmann::json(nullptr);
     jv["trace"] = trace_rows(v.trace);
@@ -67,6 +68,8 @@ void from_json(const nlohmann::json& j, RunResult& r) {
     v.lost = jv.at("lost").get<bool>();
     if (jv.contains("rejected_reason")) v.rejected_reason = jv.at("rejected_reason").get<std::string>();
     v.end_t_s = jv.at("end_t_s").get<double>();
+    const auto& over = jv.at("search_over_t_s");
+    if (!over.is_null()) v.search_over_t_s = over.get<double>();
     const auto& closest = jv.at("closest_neighbour_m");
     if (!closest.is_null()) v.closest_neighbour_m = closest.get<double>();
     v.trace = trace_points(jv.at("trace"));

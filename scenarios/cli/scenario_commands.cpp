@@ -46,9 +46,10 @@ std::string opt_text(const std::optional<double>& v, const char* format) {
 void print_summary(const fs::path& dir, const BatchResult& r) {
   std::printf("results: %s\n", dir.string().c_str());
   for (const auto& [name, m] : r.summary.by_declarator) {
-    std::printf("  %-6s success %u/%u (%.1f%%)  spurious %u  over time %u  mean error %s m  "
+    const std::string ended = m.search_ended ? "  search ended " + std::to_string(m.search_ended) : "";
+    std::printf("  %-6s success %u/%u (%.1f%%)  spurious %u  over time %u%s  mean error %s m  "
                 "within 2 m %u  mean T_D %s s\n",
-                name.c_str(), m.success, m.runs, 100.0 * m.success_rate, m.spurious, m.over_time,
+                name.c_str(), m.success, m.runs, 100.0 * m.success_rate, m.spurious, m.over_time, ended.c_str(),
                 opt_text(m.mean_error_m, "%.2f").c_str(), m.within_2m,
                 opt_text(m.mean_time_to_declare_s, "%.1f").c_str());
   }

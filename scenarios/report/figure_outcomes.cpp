@@ -16,16 +16,27 @@ std::string pct_label(double n, double of) { return fixed(pct(n, of), 1); }
 }  // namespace
 
 BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& by_declarator) {
-  bool any_lost = false, any_rejected = false;
-  for (const auto& [name, m] : by_declarator) {
-    any_lost = any_lost || m.lost > 0;
-    any_rejected = any_rejected || m.rejected > 0;
+  // Every outcome's bar (the paper has the first three only); the last three
+  // are drawn only when some declarator has them.
+  struct Category {
+    const char* label;
+    std::uint32_t Summary::*count;
+    bool always;
+  };
+  static constexpr Category kCategories[] = {
+      {"success", &Summary::success, true},        {"spurious declaration", &Summary::spurious, true},
+      {"over time", &Summary::over_time, true},    {"lost", &Summary::lost, false},
+      {"rejected", &Summary::rejected, false},     {"search ended", &Summary::search_ended, false},
+  };
+  std::vector<const Category*> shown;
+  for (const Category& c : kCategories) {
+    bool any = c.always;
+    for (const auto& [name, m] : by_declarator) any = any || m.*c.count > 0;
+    if (any) shown.push_back(&c);
   }
   BarChartSpec spec;
   spec.title = "Outcomes per declarator (whiskers: 95 % Wilson intervals of ours)";
-  spec.categories = {"success", "spurious declaration", "over time"};
-  if (any_lost || any_rejected) spec.categories.push_back("lost");
-  if (any_rejected) spec.categories.push_back("rejected");
+  for (const Category* c : shown) spec.categories.push_back(c->label);
   spec.x_label = "outcome";
   spec.y_label = "share of runs (%)";
   spec.y_max = 110.0;
@@ -34,8 +45,8 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
     const double runs = m.runs;
     BarSeries ours{declarator_display_name(name) + " (ours, " + std::to_string(m.runs) + " runs)",
                    declarator_colour(name), {}, false, {}};
-    for (const std::uint32_t n : {m.success, m.spurious, m.over_time, m.lost, m.rejected}) {
-      if (ours.values.size() == spec.categories.size()) break;
+    for (const Category* c : shown) {
+      const std::uint32_t n = m.*c->count;
       ours.values.push_back(pct(n, runs));
       ours.value_labels.push_back(pct_label(n, runs));
       const std::optional<Interval> ci = wilson_interval(n, m.runs);
@@ -46,8 +57,9 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
       if (p.declarator != name) continue;
       BarSeries paper{declarator_display_name(name) + " (paper, " + std::to_string(p.runs) + " runs)",
                       declarator_colour(name), {}, true, {}};
-      for (const double n : {double(p.success), double(p.spurious), double(p.over_time), 0.0, 0.0}) {
-        if (paper.values.size() == spec.categories.size()) break;
+      const double paper_counts[] = {double(p.success), double(p.spurious), double(p.over_time)};
+      for (std::size_t i = 0; i < shown.size(); ++i) {
+        const double n = shown[i] - kCategories < 3 ? paper_counts[shown[i] - kCategories] : 0.0;
         paper.values.push_back(pct(n, p.runs));
         paper.value_labels.push_back(pct_label(n, p.runs));
       }

@@ -17,6 +17,7 @@ inline void expect_same_run(const RunResult& a, const RunResult& b) {
     const auto& y = b.vehicles[k];
     SCOPED_TRACE("vehicle " + x.id);
     EXPECT_EQ(x.end_t_s, y.end_t_s);
+    EXPECT_EQ(x.search_over_t_s, y.search_over_t_s);
     EXPECT_EQ(x.first_near_source_t_s, y.first_near_source_t_s);
     EXPECT_EQ(x.mission_complete, y.mission_complete);
     EXPECT_EQ(x.lost, y.lost);

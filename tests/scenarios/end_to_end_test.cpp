@@ -7,6 +7,7 @@
 
 #include "scenarios/batch_runner.h"
 #include "scenarios/scenario_loader.h"
+#include "scenarios/scoring.h"
 #include "scenarios/single_run.h"
 #include "test_paths.h"
 
@@ -72,6 +73,38 @@ TEST(EndToEnd, SingleRunIsDeterministicAndTracesEveryStep) {
   EXPECT_FALSE(run_single(s, 1, run_seed_for(s, 1), {}) == run_single(s, 0, run_seed_for(s, 0), {}));
 }
 
+
+// swarm3_coop.json sends every vehicle home at the first cooperative
+// declaration: its own SIZ_T and SIZ_F, if they had not declared by then, did
+// not fail by T_max — the search ended (README "Swarm", outcomes). The time
+// the search was over is the first period after that declaration, on every
+// vehicle; without the switch the search goes on to T_max.
+TEST(EndToEnd, ACooperativeDeclarationThatEndsTheSearchScoresTheUndeclaredAsSearchEnded) {
+  const Scenario on = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop.json");
+  const Scenario off = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop_own.json");
+  int ended = 0;
+  for (std::uint32_t run = 0; run < 2; ++run) {
+    const RunResult a = run_single(on, run, run_seed_for(on, run), {});
+    double first_s = std::numeric_limits<double>::infinity();
+    for (const VehicleRunResult& v : a.vehicles)
+      for (const DeclarationRecord& d : v.declarations)
+        if (d.declarator == "swarm_siz_f_mean_flow") first_s = std::min(first_s, d.t_s);
+    ASSERT_TRUE(std::isfinite(first_s)) << "run " << run;
+    for (const VehicleRunResult& v : a.vehicles) {
+      ASSERT_TRUE(v.search_over_t_s) << v.id;
+      EXPECT_GE(*v.search_over_t_s, first_s) << v.id;
+      EXPECT_LE(*v.search_over_t_s, first_s + 2 * on.mission.control_period_s + 1e-9) << v.id;
+    }
+    for (const Score& s : score_run(scoring_params(on), a)) {
+      const bool declared = s.outcome == Outcome::kSuccess || s.outcome == Outcome::kSpurious;
+      EXPECT_EQ(s.outcome == Outcome::kSearchEnded, !declared) << "run " << run << " " << s.vehicle << " " << s.declarator;
+      ended += s.outcome == Outcome::kSearchEnded;
+    }
+    for (const Score& s : score_run(scoring_params(off), run_single(off, run, run_seed_for(off, run), {})))
+      EXPECT_NE(s.outcome, Outcome::kSearchEnded) << "run " << run << " " << s.vehicle << " " << s.declarator;
+  }
+  EXPECT_GT(ended, 0);
+}
 
 // The per-vehicle target is measured on swarm3_coop_own.json (README "Swarm"):
 // that rests on its runs being swarm3_coop.json's up to the first cooperative

@@ -73,6 +73,42 @@ TEST(Scoring, LostVehicleWithoutDeclarationIsLost) {
   EXPECT_EQ(score(declared).outcome, Outcome::kSuccess);
 }
 
+// A cooperative declaration sent the vehicle home before this declarator
+// declared: its search ended, it did not run out of time.
+TEST(Scoring, NoDeclarationAfterTheSearchEndedBeforeTmaxIsSearchEnded) {
+  DeclaratorInput ended;
+  ended.search_over_before_t_max = true;
+  EXPECT_EQ(score(ended).outcome, Outcome::kSearchEnded);
+  ended.lost = true;  // dropped by the world: lost, whatever else
+  EXPECT_EQ(score(ended).outcome, Outcome::kLost);
+  DeclaratorInput declared = declared_at({21.0, 0.0});
+  declared.search_over_before_t_max = true;  // it declared before the search ended: the declaration counts
+  EXPECT_EQ(score(declared).outcome, Outcome::kSuccess);
+}
+
+TEST(ScoreRun, ASearchOverBeforeTmaxEndsTheUndeclaredOnlyAndTmaxItselfIsOverTime) {
+  RunResult r;
+  VehicleRunResult a;
+  a.id = "a";
+  a.declarators = {"siz_t", "swarm_siz_f"};
+  a.declarations = {{"swarm_siz_f", 150.0, {21.0, 0.0}, 5}};
+  a.search_over_t_s = 150.1;
+  VehicleRunResult b = a;
+  b.id = "b";
+  b.declarations.clear();
+  b.search_over_t_s = 1000.0;  // T_max passed: Return-Home at T_max is no early end
+  r.vehicles = {a, b};
+  const auto scores = score_run(paper(), r);
+  ASSERT_EQ(scores.size(), 4u);
+  EXPECT_EQ(scores[0].outcome, Outcome::kSearchEnded);
+  EXPECT_EQ(scores[1].outcome, Outcome::kSuccess);
+  EXPECT_EQ(scores[2].outcome, Outcome::kOverTime);
+  EXPECT_EQ(scores[3].outcome, Outcome::kOverTime);
+  const GroupedSummary g = summarize_grouped(scores);
+  EXPECT_EQ(g.by_declarator[0].second.search_ended, 1u);
+  EXPECT_EQ(g.by_declarator[0].second.over_time, 1u);
+}
+
 TEST(Scoring, ErrorsAreInTheMeanFlowFrame) {
   // Flow towards +y: declared 3 m down-flow (y = +3) and 1 m to the right of
   // the flow (x = +1, i.e. -1 on the flow frame's left-pointing y axis).
@@ -120,16 +156,20 @@ TEST(Summary, CountsEveryOutcomeAndBinAndAveragesSuccessesOnly) {
   DeclaratorInput lost;
   lost.lost = true;
   add(lost);
+  DeclaratorInput ended;
+  ended.search_over_before_t_max = true;
+  add(ended);
 
   std::vector<const Score*> ptrs;
   for (const auto& s : scores) ptrs.push_back(&s);
   const Summary m = summarize(ptrs);
-  EXPECT_EQ(m.runs, 7u);
+  EXPECT_EQ(m.runs, 8u);
   EXPECT_EQ(m.success, 4u);
-  EXPECT_DOUBLE_EQ(m.success_rate, 4.0 / 7.0);
+  EXPECT_DOUBLE_EQ(m.success_rate, 4.0 / 8.0);
   EXPECT_EQ(m.spurious, 1u);
   EXPECT_EQ(m.over_time, 1u);
   EXPECT_EQ(m.lost, 1u);
+  EXPECT_EQ(m.search_ended, 1u);
   EXPECT_EQ(m.within_2m, 2u);
   EXPECT_EQ(m.within_2_5m, 1u);
   EXPECT_EQ(m.within_5_10m, 1u);
@@ -198,7 +238,8 @@ TEST(ScoreRun, OneScorePerVehicleAndDeclaratorFirstDeclarationCounts) {
 }
 
 TEST(Outcome, NamesRoundTrip) {
-  for (Outcome o : {Outcome::kSuccess, Outcome::kSpurious, Outcome::kOverTime, Outcome::kLost}) {
+  for (Outcome o : {Outcome::kSuccess, Outcome::kSpurious, Outcome::kOverTime, Outcome::kLost, Outcome::kRejected,
+                    Outcome::kSearchEnded}) {
     EXPECT_EQ(outcome_from_string(to_string(o)), o);
   }
   EXPECT_FALSE(outcome_from_string("won"));

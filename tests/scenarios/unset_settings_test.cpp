@@ -15,14 +15,14 @@ using nlohmann::json;
 // The digests runs.jsonl carried for these files before the swarm settings
 // existed (`plume run FILE --runs 1` with the build of main at 0698937),
 // re-taken when the results revision became part of the digest (revision 3)
-// and at each bump since (now revision 4):
+// and at each bump since (now revision 5):
 // the swarm settings, unset, still add nothing to the canonical scenario.
 TEST(SwarmSettings, ShippedScenariosKeepTheirDigest) {
   const std::pair<const char*, const char*> files[] = {
-      {"scenarios/best_accuracy.json", "405f4f1fda9f4fae"},
-      {"scenarios/paper_table1.json", "69efa70f2adcbee1"},
-      {"scenarios/smoke.json", "34f996f29ea77f38"},
-      {"scenarios/swarm3.json", "c243d60589f26fd2"},
+      {"scenarios/best_accuracy.json", "29201606c981d7bd"},
+      {"scenarios/paper_table1.json", "ad386f27551e99fe"},
+      {"scenarios/smoke.json", "dfd61b2448091cdf"},
+      {"scenarios/swarm3.json", "7c832bff59659b57"},
   };
   for (const auto& [file, digest] : files) {
     const Scenario s = load_scenario_file(testing::source_dir() / file);
