@@ -17,9 +17,12 @@
 // 5: scoring: a declarator that had not declared when a cooperative
 //    declaration ended its vehicle's search is `search_ended`, no longer
 //    `over_time` (runs of cooperation.declaration_ends_search only).
+// 6: swarm avoidance: an encounter's agreed pass side is given up for the
+//    predicted one once the closest approach lies kSideSwitchM (0.5 m) on
+//    the other side (vehicles/avoidance.h); every run with an encounter.
 
 namespace plume::scenarios {
 
-inline constexpr int kResultsRevision = 5;
+inline constexpr int kResultsRevision = 6;
 
 }  // namespace plume::scenarios

@@ -156,10 +156,14 @@ TEST(EndToEnd, WithoutTheEndOfSearchSwitchARunIsTheSameUpToTheFirstCooperativeDe
 // three keep the minimum separation. And the one the encounter memory still
 // lost on 1000 runs (results revision 4: run 885 at 0.67 m, three vehicles
 // squeezed at one cloverleaf after the cooperative declaration): with the
-// turns of swarm3_coop_own only one of them flies it.
+// turns of swarm3_coop_own only one of them flies it. And the one the turns
+// still lost (run 572 at 4.63 m: two vehicles turning into a near head-on
+// close, the pass side taken from c = 0.14 m held against both turns while c
+// lay 2–3 m on the other side): the side now follows c once it lies
+// kSideSwitchM on the other side (vehicles/avoidance.h).
 TEST(EndToEnd, TheEncountersTheOnePeriodAvoidanceLostKeepTheMinimumSeparation) {
   const Scenario s = load_scenario_file(testing::source_dir() / "scenarios" / "swarm3_coop_own.json");
-  for (const std::uint32_t run : {37u, 75u, 118u, 885u}) {
+  for (const std::uint32_t run : {37u, 75u, 118u, 885u, 572u}) {
     const RunResult r = run_single(s, run, run_seed_for(s, run), {});
     double closest_m = std::numeric_limits<double>::infinity();
     for (const VehicleRunResult& v : r.vehicles) {

@@ -122,14 +122,15 @@ TEST(NamedDeclarators, OldKeysResolveToTheRegisteredTypes) {
 // Results folders made before the registries keep their identity (resumable):
 // db5f8882cbe88265 was the digest runs.jsonl of paper_table1.json carried
 // before them; 61ea9d1dd5896304 was that scenario with results revision 3,
-// 69efa70f2adcbee1 with revision 4, ad386f27551e99fe is it with revision 5.
+// 69efa70f2adcbee1 with revision 4, ad386f27551e99fe with revision 5,
+// 996a6b58d49dfa63 is it with revision 6.
 TEST(NamedDeclarators, OldScenarioFilesKeepTheirDigestAndJson) {
   const Scenario s = scenario_from_json(paper_table1(), "keys");
   const json j = scenario_to_json(s);
   EXPECT_FALSE(j["vehicles"][0].contains("declarators"));
   EXPECT_FALSE(j["vehicles"][0].contains("behaviors"));
   EXPECT_TRUE(j["vehicles"][0].contains("siz_t"));
-  EXPECT_EQ(scenario_digest(s), "ad386f27551e99fe");
+  EXPECT_EQ(scenario_digest(s), "996a6b58d49dfa63");
 }
 
 TEST(NamedDeclarators, UserDeclaratorIsRunAndDeclares) {

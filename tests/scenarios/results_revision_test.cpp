@@ -51,12 +51,12 @@ TEST(ResultsRevision, PinnedRunsAreTheOnesThisRevisionMakes) {
   const std::string bump = "these runs changed: bump kResultsRevision (now " + std::to_string(kResultsRevision) +
                            ") in scenarios/results_revision.h, say why there, and re-pin";
   EXPECT_EQ(lines_digest("paper_table1.json", 400.0, 2), "c171efa05ead1a84") << bump;
-  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1), "a25dda92885be2f0") << bump;
+  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1), "37d2f40791b4f565") << bump;
   // swarm3_coop.json with the cooperative declarator it named before
   // swarm_siz_f_mean_flow (swarm_siz_f, eps_F 6 m, N_min 4, ordered by the
   // flow measured now), so that rule's runs stay pinned too.
   const json swarm_siz_f = json::parse(R"({"name": "swarm_siz_f", "params": {"epsilon_m": 6.0, "n_min": 4}})");
-  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1, swarm_siz_f), "2824ed95d599755b") << bump;
+  EXPECT_EQ(lines_digest("swarm3_coop.json", 300.0, 1, swarm_siz_f), "2ca47d3faf277c35") << bump;
 }
 
 TEST(ResultsRevision, IsPartOfTheScenarioDigest) {

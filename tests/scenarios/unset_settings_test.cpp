@@ -15,14 +15,14 @@ using nlohmann::json;
 // The digests runs.jsonl carried for these files before the swarm settings
 // existed (`plume run FILE --runs 1` with the build of main at 0698937),
 // re-taken when the results revision became part of the digest (revision 3)
-// and at each bump since (now revision 5):
+// and at each bump since (now revision 6):
 // the swarm settings, unset, still add nothing to the canonical scenario.
 TEST(SwarmSettings, ShippedScenariosKeepTheirDigest) {
   const std::pair<const char*, const char*> files[] = {
-      {"scenarios/best_accuracy.json", "29201606c981d7bd"},
-      {"scenarios/paper_table1.json", "ad386f27551e99fe"},
-      {"scenarios/smoke.json", "dfd61b2448091cdf"},
-      {"scenarios/swarm3.json", "7c832bff59659b57"},
+      {"scenarios/best_accuracy.json", "acb9e7d3b6255590"},
+      {"scenarios/paper_table1.json", "996a6b58d49dfa63"},
+      {"scenarios/smoke.json", "9bfc91c1def8a226"},
+      {"scenarios/swarm3.json", "b8353371eb5afb4c"},
   };
   for (const auto& [file, digest] : files) {
     const Scenario s = load_scenario_file(testing::source_dir() / file);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -204,6 +205,34 @@ TEST(EncounterAvoidance, KeepsTheSideOfAnEncounterWhileCIsSwappingSides) {
   EXPECT_FALSE(a.step(Eigen::Vector2d::Zero(), 0.0, &opening, 1));
   NeighbourTrack again{{15.0, -0.03}, {-4.0, 0.0}, true, 0};
   EXPECT_GT(a.step(Eigen::Vector2d::Zero(), 0.0, &again, 1)->heading_rad, 0.0);
+}
+
+// Closing head-on from 15 m, c first 0.1 m to port, then 0.3 m to starboard
+// (less than kSideSwitchM: the side taken is held), then 0.8 and 1.2 m to
+// starboard: clearly the other side, which both vehicles of the pair take in
+// the same period and widen. Held instead, the pair would cross each other's
+// track to pass on the old side, as in run 572 of swarm3_coop_own (4.63 m,
+// tests/scenarios/end_to_end_test.cpp).
+TEST(EncounterAvoidance, TakesThePredictedSideOnceCLiesClearlyOnTheOtherSide) {
+  Avoidance a(AvoidanceParams{}), b(AvoidanceParams{});
+  const double offsets_m[] = {0.1, -0.3, -0.8, -1.2};
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d d(15.0 - 0.4 * k, offsets_m[k]), w(-4.0, 0.0);
+    const NeighbourTrack b_seen_by_a{d, w, true, k == 0 ? -1 : 0};
+    const NeighbourTrack a_seen_by_b{-d, -w, true, k == 0 ? -1 : 0};
+    const auto ea = a.step(Eigen::Vector2d::Zero(), 0.0, &b_seen_by_a, 1);
+    const auto eb = b.step(Eigen::Vector2d::Zero(), kPi, &a_seen_by_b, 1);
+    ASSERT_TRUE(ea && eb) << "period " << k;
+    EXPECT_NEAR(std::abs(wrap_angle_rad(ea->heading_rad - eb->heading_rad)), kPi, 1e-12) << "period " << k;
+    // b passes on a's port side (a heads south) while the first side holds, then on its starboard side.
+    EXPECT_EQ(std::sin(ea->heading_rad) < 0.0, k < 2) << "period " << k;
+    EXPECT_EQ(a.memory().side(0), k < 2 ? 1 : -1) << "period " << k;
+    EXPECT_EQ(b.memory().side(0), a.memory().side(0)) << "period " << k;
+  }
+  // Widened on the new side: straight away from the predicted pass.
+  EXPECT_NEAR(a.step(Eigen::Vector2d::Zero(), 0.0, std::array<NeighbourTrack, 1>{{{{12.0, -1.5}, {-4.0, 0.0}, true, 0}}}.data(), 1)
+                  ->heading_rad,
+              0.5 * kPi, 1e-12);
 }
 
 // A neighbour closing nearly head-on while in a turn (radius 20 m, to its
