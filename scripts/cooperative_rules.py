@@ -106,7 +106,10 @@ class ConfirmedSizF(MeanFlowSizF):
             return None
         if self.core_n > 0 and len(within(lcdps, (p1[1], p1[2]), self.core_m)) >= self.core_n:
             return (p1[1], p1[2])
-        old = [l for l in lcdps if l[0] <= t_s - self.confirm_s]
+        # The replay checks at exactly l[0] + confirm_s, where the rounding of
+        # t_s - confirm_s could drop l itself (the declarator checks on the
+        # period grid, past that boundary): the same tolerance as an arrival.
+        old = [l for l in lcdps if l[0] <= t_s - self.confirm_s + 1e-9]
         return (p1[1], p1[2]) if zone_holds(old, self.epsilon_m, self.n_min) is not None else None
 
 
