@@ -21,4 +21,4 @@ python3 "$root/scripts/cooperative_rules.py" "$work/mean_flow.jsonl" --check swa
 jq '.name = "swarm3_coop_confirmed_own" | .mission.t_max_s = 400 | .vehicles |= map(del(.cooperation))' \
   "$root/scenarios/swarm3_coop_confirmed.json" > "$work/confirmed_own.json"
 "$stream_bin" "$work/confirmed_own.json" --runs 4 --jobs 2 > "$work/confirmed.jsonl"
-python3 "$root/scripts/cooperative_rules.py" "$work/confirmed.jsonl" --check swarm_siz_f_confirmed=confirmed_60s_core_1m_3
+python3 "$root/scripts/cooperative_rules.py" "$work/confirmed.jsonl" --check swarm_siz_f_confirmed=confirmed_90s_core_1m_3

@@ -34,14 +34,15 @@ LcdpQueue down_flow_cluster() {
   return q;
 }
 
-constexpr SwarmSizFConfirmedParams kShipped{7.0, 4, 60.0, 1.0, 3};  // swarm3_coop_confirmed.json
+// A 60 s confirmation (swarm3_coop_confirmed.json confirms after 90 s: README "Swarm").
+constexpr SwarmSizFConfirmedParams kSixtySeconds{7.0, 4, 60.0, 1.0, 3};
 
 TEST(SwarmSizFConfirmed, AZoneIsDeclaredOnlyOnceItHeldOverLcdpsConfirmSOld) {
   const LcdpQueue q = down_flow_cluster();
   const auto fast = SwarmSizFMeanFlow({7.0, 4}).evaluate(q);
   ASSERT_TRUE(fast);
   EXPECT_EQ(fast->p_m, Eigen::Vector2d(23.0, 0.0));
-  const SwarmSizFConfirmed confirmed(kShipped);
+  const SwarmSizFConfirmed confirmed(kSixtySeconds);
   EXPECT_FALSE(confirmed.evaluate_at(q, 120.0));
   EXPECT_FALSE(confirmed.evaluate_at(q, 179.9));  // the fifth LCDP is 59.9 s old
   const auto d = confirmed.evaluate_at(q, 180.0);
@@ -55,7 +56,7 @@ TEST(SwarmSizFConfirmed, AZoneIsDeclaredOnlyOnceItHeldOverLcdpsConfirmSOld) {
 TEST(SwarmSizFConfirmed, LcdpsMadeWhileTheZoneWaitsMoveTheDeclarationToTheSource) {
   LcdpQueue q = down_flow_cluster();
   push(q, 150.0, 20.8, 0.3, "auv3");  // the swarm reaches the source while the zone waits
-  const SwarmSizFConfirmed confirmed(kShipped);
+  const SwarmSizFConfirmed confirmed(kSixtySeconds);
   EXPECT_FALSE(confirmed.evaluate_at(q, 179.0));
   // At 180 s the zone of LCDPs 60 s old (the five of the cluster) holds: the
   // declaration is the front now, 0.85 m from the source, not (23, 0).
@@ -76,7 +77,7 @@ TEST(SwarmSizFConfirmed, LcdpsMadeWhileTheZoneWaitsMoveTheDeclarationToTheSource
 
 TEST(SwarmSizFConfirmed, ACoreOfLcdpsAboutTheFrontConfirmsAtOnce) {
   LcdpQueue q = down_flow_cluster();
-  const SwarmSizFConfirmed confirmed(kShipped);
+  const SwarmSizFConfirmed confirmed(kSixtySeconds);
   push(q, 121.0, 23.4, 0.5, "auv1");  // 0.64 m from p1: two in the core
   EXPECT_FALSE(confirmed.evaluate_at(q, 121.0));
   push(q, 122.0, 23.5, -0.6, "auv3");  // 0.78 m: three
@@ -85,7 +86,7 @@ TEST(SwarmSizFConfirmed, ACoreOfLcdpsAboutTheFrontConfirmsAtOnce) {
   EXPECT_EQ(d->p_m, Eigen::Vector2d(23.0, 0.0));
   EXPECT_EQ(d->lcdps_used, 7u);
   // core_n 0: only the time confirms.
-  SwarmSizFConfirmedParams time_only = kShipped;
+  SwarmSizFConfirmedParams time_only = kSixtySeconds;
   time_only.core_n = 0;
   EXPECT_FALSE(SwarmSizFConfirmed(time_only).evaluate_at(q, 122.0));
 }
