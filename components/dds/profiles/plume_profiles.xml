@@ -48,6 +48,14 @@
                     writer keeps 256 samples in it (one assignment per vehicle
                     of the largest swarm, with room), the reliable one 4096
                     as above, and the reader all.
+  Every writer and reader holds its samples' payloads in DYNAMIC_REUSABLE
+  memory: each payload the size of the sample it holds, reused once free.
+  Fast DDS's default (PREALLOCATED_WITH_REALLOC) gives every payload the
+  type's largest size, about 100 kB for a SensorReading whatever it holds,
+  zeroed: while the scorer lagged the world's 4096-deep histories grew by
+  that much per sample (a 2-vehicle world paused-scorer peak 257 MB instead
+  of 33 MB, a 32-vehicle one 318 MB without any pause; README "Memory while
+  the scorer lags", scripts/dds_peak_rss.sh).
   Every profile raises the instance limit from Fast DDS's default of 10:
   every topic is keyed by vehicle (or run), so with the default an eleventh
   announcing vehicle (10 vehicles and the scorer) was silently refused by
@@ -110,6 +118,7 @@
     </participant>
 
     <data_writer profile_name="plume_reliable">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -130,6 +139,7 @@
       </times>
     </data_writer>
     <data_reader profile_name="plume_reliable">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -146,6 +156,7 @@
     </data_reader>
 
     <data_writer profile_name="plume_latched">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -164,6 +175,7 @@
       </times>
     </data_writer>
     <data_reader profile_name="plume_latched">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -180,6 +192,7 @@
     </data_reader>
 
     <data_writer profile_name="plume_reliable_keyless">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -200,6 +213,7 @@
       </times>
     </data_writer>
     <data_reader profile_name="plume_reliable_keyless">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
@@ -216,6 +230,7 @@
     </data_reader>
 
     <data_writer profile_name="plume_latched_keyless">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -231,6 +246,7 @@
       </topic>
     </data_writer>
     <data_reader profile_name="plume_latched_keyless">
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
