@@ -1,7 +1,7 @@
 add_executable(bus_run_tests bus_run_test.cpp process_run_test.cpp foreign_vehicle_test.cpp ros2_naming_test.cpp
                batch_isolation_test.cpp sample_checks_real_run_test.cpp rejected_vehicle_test.cpp
                missed_rounds_test.cpp
-               external_vehicle_test.cpp)
+               external_vehicle_test.cpp teardown_watchdog_test.cpp)
 target_link_libraries(bus_run_tests PRIVATE plume_bus_run plume_sample_checks GTest::gtest_main plume_warnings)
 target_compile_definitions(bus_run_tests PRIVATE PLUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLUME_EXE="$<TARGET_FILE:plume>"
   PLUME_HOST="$<TARGET_FILE:plume>" PLUME_FOREIGN_VEHICLE="$<TARGET_FILE:foreign_vehicle>")
