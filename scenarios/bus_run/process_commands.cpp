@@ -14,6 +14,7 @@
 #include "scenarios/bus_run/bus_run.h"
 #include "scenarios/bus_run/run_recorder.h"
 #include "scenarios/bus_run/run_result_json.h"
+#include "scenarios/bus_run/teardown_watchdog.h"
 #include "scenarios/cli/command_errors.h"
 #include "scenarios/cli/duration_option.h"
 #include "scenarios/scenario_loader.h"
@@ -128,6 +129,10 @@ void linger(components::Bus& bus) {
   while (!bus.acknowledged() && Clock::now() < end) bus.spin_once(std::chrono::microseconds(1000));
 }
 
+// A process's own teardown (its readers, writers, participant) takes
+// milliseconds; past this it hangs (teardown_watchdog.h).
+constexpr auto kTeardownMax = std::chrono::seconds(5);
+
 Scenario load(const CommonArgs& a) {
   Scenario s = load_scenario_file(a.scenario);
   if (a.seed) s.master_seed = *a.seed;
@@ -152,6 +157,7 @@ std::string never_came(const Scenario& s, const world::WorldService& world) {
 
 int world_command(const CommonArgs& a, std::size_t observers, double answer_timeout_s, double realtime_speed) {
   const Scenario s = load(a);
+  TeardownWatchdog watchdog(kTeardownMax, "plume world");  // first in, last out: outlives the bus
   components::DdsBus bus(bus_options(a, "world"));
   world::WorldServiceConfig wc = world_config(s, a.run, run_seed_for(s, a.run));
   wc.expected_observers = observers;
@@ -169,7 +175,7 @@ int world_command(const CommonArgs& a, std::size_t observers, double answer_time
     if (world.phase() == msg::RunStatus_Constants::PHASE_WAITING && now > give_up) {
       std::fprintf(stderr, "plume world: run %s did not start within --startup-timeout %g s on DDS domain %u: %s\n",
                    wc.run_id.c_str(), a.startup_timeout_s, a.domain, never_came(s, world).c_str());
-      return kExitPeerGone;
+      return watchdog.arm(kExitPeerGone);
     }
     // Answers end the wait at once and the next round runs on the receive
     // thread; the timeout only paces re-sends (50 ms), drops and the start-up
@@ -182,7 +188,7 @@ int world_command(const CommonArgs& a, std::size_t observers, double answer_time
   const double wall_s = world.mission_wall_s();
   std::printf("plume world: %.2f simulated s in %.3f wall s (%.0fx real time)\n", world.mission_time_s(), wall_s,
               wall_s > 0 ? world.mission_time_s() / wall_s : 0.0);
-  return 0;
+  return watchdog.arm(0);
 }
 
 int vehicle_command(const CommonArgs& a, const std::string& id) {
@@ -199,15 +205,16 @@ int vehicle_command(const CommonArgs& a, const std::string& id) {
                  a.scenario.c_str(), id.c_str());
     return kExitUsage;
   }
+  TeardownWatchdog watchdog(kTeardownMax, "plume vehicle " + id);
   components::DdsBus bus(bus_options(a, id));
   vehicles::VehicleComponent vehicle(bus, vehicle_config(s, a.run, *spec));
   std::string why;
   if (!spin_supervised(bus, {&vehicle}, vehicle, a, why)) {
     std::fprintf(stderr, "plume vehicle %s: %s\n", id.c_str(), why.c_str());
-    return kExitPeerGone;
+    return watchdog.arm(kExitPeerGone);
   }
   linger(bus);
-  return 0;
+  return watchdog.arm(0);
 }
 
 int score_command(const CommonArgs& a, const std::string& result_path, bool trace) {
@@ -221,6 +228,7 @@ int score_command(const CommonArgs& a, const std::string& result_path, bool trac
   // not on the lock-step's path, so this costs no round trip.
   auto scorer_options = bus_options(a, "scorer");
   scorer_options.delivery = components::DdsDelivery::kWaitSet;
+  TeardownWatchdog watchdog(kTeardownMax, "plume score");
   components::DdsBus bus(scorer_options);
   RunRecorderConfig rc = recorder_config(s, a.run, run_seed_for(s, a.run));
   rc.record_trace = trace;
@@ -228,9 +236,34 @@ int score_command(const CommonArgs& a, const std::string& result_path, bool trac
   std::string why;
   if (!spin_supervised(bus, {&recorder}, recorder, a, why)) {
     std::fprintf(stderr, "plume score: %s\n", why.c_str());
-    return kExitPeerGone;
+    return watchdog.arm(kExitPeerGone);
   }
-  if (recorder.gap()) return kExitIncompleteRecord;
+  if (recorder.gap()) return watchdog.arm(kExitIncompleteRecord);
+  // The run is over and every answer is in; wait for the scenario's own
+  // vehicles to leave, so that events still being repaired after a lag are
+  // in too (RunRecorder::still_present). They leave at most kLingerMax after
+  // their end; one still here well after that may not have sent all.
+  std::vector<std::string> native;
+  for (const auto& v : s.vehicles)
+    if (!v.external) native.push_back(v.id);
+  constexpr auto kLeaveWithin = kLingerMax + std::chrono::seconds(5);
+  const auto give_up = Clock::now() + kLeaveWithin;
+  auto present = recorder.still_present(native);
+  while (!present.empty() && Clock::now() < give_up) {
+    bus.spin_once(std::chrono::microseconds(10000));
+    present = recorder.still_present(native);
+  }
+  bus.spin_once(std::chrono::microseconds(0));  // what came with the last departures
+  if (!present.empty()) {
+    std::string ids;
+    for (const auto& id : present) ids += (ids.empty() ? "" : ", ") + id;
+    std::fprintf(stderr,
+                 "plume score: vehicle(s) %s still present %lld s after the run's end: their last events may "
+                 "not have arrived; no result written\n",
+                 ids.c_str(), static_cast<long long>(kLeaveWithin.count()));
+    return watchdog.arm(kExitIncompleteRecord);
+  }
+  if (recorder.gap()) return watchdog.arm(kExitIncompleteRecord);
   const nlohmann::json j = recorder.result();
   if (result_path.empty() || result_path == "-") {
     std::printf("%s\n", j.dump().c_str());
@@ -239,10 +272,10 @@ int score_command(const CommonArgs& a, const std::string& result_path, bool trac
     out << j.dump() << "\n";
     if (!out) {
       std::fprintf(stderr, "error: cannot write %s\n", result_path.c_str());
-      return 1;
+      return watchdog.arm(1);
     }
   }
-  return 0;
+  return watchdog.arm(0);
 }
 
 }  // namespace

@@ -186,6 +186,20 @@ void RunRecorder::maybe_finish() {
   finished_ = true;
 }
 
+std::vector<std::string> RunRecorder::still_present(const std::vector<std::string>& ids) const {
+  std::vector<std::string> present;
+  for (const auto& id : ids) {
+    const auto it = tracks_.find(id);
+    const SampleOrigin* origin = senders_.owner(id);
+    if (it == tracks_.end() || !origin || it->second.out.lost || it->second.out.rejected_reason) continue;
+    if (state_in_.matched_writer_of(*origin) || lcdp_in_.matched_writer_of(*origin) ||
+        declaration_in_.matched_writer_of(*origin)) {
+      present.push_back(id);
+    }
+  }
+  return present;
+}
+
 RunRecorder::Track* RunRecorder::track(const std::string& id) {
   auto it = tracks_.find(id);
   return it == tracks_.end() ? nullptr : &it->second;

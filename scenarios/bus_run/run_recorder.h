@@ -82,6 +82,14 @@ class RunRecorder final : public components::Component {
   // be wrong without saying so. Set, with what is missing, at the first gap;
   // the recorder is then finished and its result must not be used.
   const std::optional<std::string>& gap() const { return gap_; }
+  // Of `ids`, the vehicles neither lost nor rejected whose participant still
+  // has a writer matched to one of the recorder's vehicle readers
+  // (VehicleState, LcdpEvent, SourceDeclaration). Events travel on other
+  // writers than the answers, so after a lag the run's end and a vehicle's
+  // last answer may come before its last events; a vehicle process leaves
+  // only once every reader has acknowledged all it wrote, so once it has
+  // left, all it sent is here.
+  std::vector<std::string> still_present(const std::vector<std::string>& ids) const;
 
  private:
   struct Track {

@@ -218,17 +218,23 @@ TEST(ProcessRun, KilledVehicleIsLostTheRunCompletesAndTheNextRunWorks) {
 // (the scorer now says so and fails with status 5; before, it recorded
 // another first time near the source); with a fixed 0.3 s linger at the end,
 // a scorer paused over the end never heard it and gave up with status 3.
-class PausedScorer : public ::testing::TestWithParam<bool> {};
+enum class Pause { kAtTheStart, kMidRun, kOverTheRunsEnd };
+std::string pause_name(const ::testing::TestParamInfo<Pause>& i) {
+  const char* names[] = {"AtTheStart", "MidRun", "OverTheRunsEnd"};
+  return names[static_cast<int>(i.param)];
+}
+class PausedScorer : public ::testing::TestWithParam<Pause> {};
 
 TEST_P(PausedScorer, RecordsWhatTheInProcessBusDoes) {
-  const bool over_the_end = GetParam();
+  const Pause when = GetParam();
+  const bool over_the_end = when == Pause::kOverTheRunsEnd;
   const auto vehicles = nlohmann::json::array({{{"id", "auv1"}}, {{"id", "auv2"}, {"home_m", {80.0, 30.0}}}});
-  // Mid-run: a mission long enough (6000 rounds) to still run after the pause.
-  const std::string path = write_scenario(over_the_end ? "procpauseend" : "procpause", vehicles,
-                                          over_the_end ? 120.0 : 600.0, 1);
-  const std::uint32_t domain = components::testing::test_domain_id(over_the_end ? 58 : 57);
+  // Otherwise a mission long enough (6000 rounds) to still run after the pause.
+  const char* names[] = {"procpausestart", "procpause", "procpauseend"};
+  const std::string path = write_scenario(names[static_cast<int>(when)], vehicles, over_the_end ? 120.0 : 600.0, 1);
+  const std::uint32_t domain = components::testing::test_domain_id(57 + static_cast<int>(when));
   const fs::path result = fs::temp_directory_path() /
-                          ("plume-pause-" + std::to_string(getpid()) + (over_the_end ? "-end" : "") + ".json");
+                          ("plume-pause-" + std::to_string(getpid()) + names[static_cast<int>(when)] + ".json");
   auto score = command(path, "score", domain, "10");
   score.insert(score.end(), {"--result", result.string()});
   auto world = command(path, "world", domain, "10");
@@ -242,7 +248,7 @@ TEST_P(PausedScorer, RecordsWhatTheInProcessBusDoes) {
   PhaseWatch watch(domain);
   ChildProcess scorer(score), w(world), a1(v1), a2(v2);
   ASSERT_TRUE(watch.wait_for(phases::PHASE_RUNNING, 60s)) << "the run never started";
-  if (!over_the_end) std::this_thread::sleep_for(300ms);  // well into the mission
+  if (when == Pause::kMidRun) std::this_thread::sleep_for(300ms);  // well into the mission
   ASSERT_EQ(w.poll(), -1) << "the world ended before the scorer could be paused";
   ::kill(scorer.pid(), SIGSTOP);
   if (over_the_end) {
@@ -252,7 +258,7 @@ TEST_P(PausedScorer, RecordsWhatTheInProcessBusDoes) {
     ::kill(scorer.pid(), SIGCONT);
     ASSERT_TRUE(ended) << "the run never ended";
   } else {
-    std::this_thread::sleep_for(1s);  // hundreds of rounds, or thousands on an idle machine
+    std::this_thread::sleep_for(when == Pause::kMidRun ? 1000ms : 500ms);  // hundreds of rounds, or thousands
     const int world_status = w.poll();
     ::kill(scorer.pid(), SIGCONT);
     ASSERT_EQ(world_status, -1) << "the world ended while the scorer was paused";
@@ -270,10 +276,8 @@ TEST_P(PausedScorer, RecordsWhatTheInProcessBusDoes) {
   EXPECT_EQ(score_run(scoring_params(s), local), score_run(scoring_params(s), across));
 }
 
-INSTANTIATE_TEST_SUITE_P(ProcessRun, PausedScorer, ::testing::Values(false, true),
-                         [](const ::testing::TestParamInfo<bool>& i) {
-                           return std::string(i.param ? "OverTheRunsEnd" : "MidRun");
-                         });
+INSTANTIATE_TEST_SUITE_P(ProcessRun, PausedScorer,
+                         ::testing::Values(Pause::kAtTheStart, Pause::kMidRun, Pause::kOverTheRunsEnd), pause_name);
 
 TEST(ProcessRun, WhenTheWorldDiesTheOthersLeaveWithStatus3) {
   const std::string path = write_scenario("procworld", nlohmann::json::array({{{"id", "auv1"}}}), 600.0);
