@@ -102,6 +102,12 @@ struct DdsBus::Impl {
     std::mutex matched_mutex;
     std::map<SampleOrigin, int> matched_writers;  // guarded by matched_mutex
   };
+  // `readers` and `writers` need no lock of their own: only whoever holds the
+  // bus touches them — the owner thread, or with kTransportThread a receive
+  // thread while it holds `executor` (a handler may advertise or subscribe).
+  // Fast DDS's callbacks reach only what the listener guards itself
+  // (matched_writers) and `executor`'s try_lock. After ~DdsBus the ports
+  // left are the owner's, and a receive thread no longer delivers (closed).
   std::vector<ReaderState*> readers;  // null = removed while spinning
   std::vector<fdds::DataWriter*> writers;  // for acknowledged()
   int spinning = 0;
