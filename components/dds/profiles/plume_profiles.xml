@@ -53,9 +53,9 @@
   Fast DDS's default (PREALLOCATED_WITH_REALLOC) gives every payload the
   type's largest size, about 100 kB for a SensorReading whatever it holds,
   zeroed: while the scorer lagged the world's 4096-deep histories grew by
-  that much per sample (a 2-vehicle world paused-scorer peak 257 MB instead
-  of 33 MB, a 32-vehicle one 318 MB without any pause; README "Memory while
-  the scorer lags", scripts/dds_peak_rss.sh).
+  that much per sample (a 3-vehicle world with the scorer stopped 3 s
+  peaked at 301 MB, now 52 MB; README "Memory while the scorer lags (DDS)",
+  scripts/dds_peak_rss.sh).
   Every profile raises the instance limit from Fast DDS's default of 10:
   every topic is keyed by vehicle (or run), so with the default an eleventh
   announcing vehicle (10 vehicles and the scorer) was silently refused by
