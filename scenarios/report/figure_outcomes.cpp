@@ -16,17 +16,22 @@ std::string pct_label(double n, double of) { return fixed(pct(n, of), 1); }
 }  // namespace
 
 BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& by_declarator) {
-  // Every outcome's bar (the paper has the first three only); the last three
-  // are drawn only when some declarator has them.
+  // Every outcome's bar; the paper has the first three only (paper null
+  // otherwise: 0 %), and the last three are drawn only when some declarator
+  // has them.
   struct Category {
     const char* label;
     std::uint32_t Summary::*count;
+    int PaperTable1Row::*paper;
     bool always;
   };
   static constexpr Category kCategories[] = {
-      {"success", &Summary::success, true},        {"spurious declaration", &Summary::spurious, true},
-      {"over time", &Summary::over_time, true},    {"lost", &Summary::lost, false},
-      {"rejected", &Summary::rejected, false},     {"search ended", &Summary::search_ended, false},
+      {"success", &Summary::success, &PaperTable1Row::success, true},
+      {"spurious declaration", &Summary::spurious, &PaperTable1Row::spurious, true},
+      {"over time", &Summary::over_time, &PaperTable1Row::over_time, true},
+      {"lost", &Summary::lost, nullptr, false},
+      {"rejected", &Summary::rejected, nullptr, false},
+      {"search ended", &Summary::search_ended, nullptr, false},
   };
   std::vector<const Category*> shown;
   for (const Category& c : kCategories) {
@@ -57,9 +62,8 @@ BarChartSpec outcomes_spec(const std::vector<std::pair<std::string, Summary>>& b
       if (p.declarator != name) continue;
       BarSeries paper{declarator_display_name(name) + " (paper, " + std::to_string(p.runs) + " runs)",
                       declarator_colour(name), {}, true, {}};
-      const double paper_counts[] = {double(p.success), double(p.spurious), double(p.over_time)};
-      for (std::size_t i = 0; i < shown.size(); ++i) {
-        const double n = shown[i] - kCategories < 3 ? paper_counts[shown[i] - kCategories] : 0.0;
+      for (const Category* c : shown) {
+        const double n = c->paper ? p.*c->paper : 0.0;
         paper.values.push_back(pct(n, p.runs));
         paper.value_labels.push_back(pct_label(n, p.runs));
       }
